@@ -1,0 +1,179 @@
+"""Validators for user input (``check_*``), shared by every module.
+
+Each validator returns the value in the form the rest of stiffkit uses
+(a Python ``float`` or a sympy expression) and raises
+:class:`~stiffkit.errors.InvalidParameterError` naming the parameter and the
+value otherwise.  Symbolic values are accepted wherever the maths allows;
+a symbolic value whose sign sympy *knows* to be wrong is still rejected.
+
+    >>> from stiffkit.checks import check_stiffness
+    >>> check_stiffness("k11", 3)
+    3.0
+    >>> check_stiffness("k11", -1)
+    Traceback (most recent call last):
+    ...
+    stiffkit.errors.InvalidParameterError: k11 = -1: must be >= 0 (0 is a passive joint, inf a rigid one)
+"""
+from __future__ import annotations
+
+import math
+import numbers
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from .errors import InvalidParameterError, ShapeError
+
+__all__ = [
+    "is_symbolic",
+    "is_infinite",
+    "check_real",
+    "check_positive",
+    "check_nonnegative",
+    "check_stiffness",
+    "check_compliance",
+    "check_array",
+]
+
+
+def is_symbolic(value: Any) -> bool:
+    """True for a sympy object that is not a plain number (or for sympy's oo)."""
+    if isinstance(value, sp.MatrixBase):
+        return any(is_symbolic(v) for v in value)
+    return isinstance(value, sp.Basic) and not (
+        isinstance(value, sp.Number) and value.is_finite
+    )
+
+
+def is_infinite(value: Any) -> bool:
+    """True for ``math.inf``, ``numpy.inf`` and ``sympy.oo``."""
+    if isinstance(value, sp.Basic):
+        return value == sp.oo
+    try:
+        return math.isinf(float(value)) and float(value) > 0
+    except (TypeError, ValueError):
+        return False
+
+
+def _as_scalar(name: str, value: Any) -> float | sp.Expr:
+    """A Python float or a sympy expression, or an InvalidParameterError."""
+    if isinstance(value, (bool, np.bool_)):
+        raise InvalidParameterError(name, value, "must be a number, not a bool")
+    if isinstance(value, sp.Basic):
+        if not isinstance(value, sp.Expr):
+            raise InvalidParameterError(name, value, "must be a sympy expression")
+        if value.is_real is False or value.has(sp.nan, sp.zoo):
+            raise InvalidParameterError(name, value, "must be real")
+        if isinstance(value, sp.Number) and value.is_finite:
+            return float(value)
+        return value
+    if isinstance(value, numbers.Real) or (
+        isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf"
+    ):
+        x = float(value)
+        if math.isnan(x):
+            raise InvalidParameterError(name, value, "must be a number, not NaN")
+        return x
+    raise InvalidParameterError(
+        name, value, f"must be a real number or a sympy expression, not {type(value).__name__}"
+    )
+
+
+def check_real(name: str, value: Any) -> float | sp.Expr:
+    """A finite real number or a sympy expression."""
+    x = _as_scalar(name, value)
+    if is_infinite(x) or (not isinstance(x, sp.Basic) and math.isinf(x)):
+        raise InvalidParameterError(name, value, "must be finite")
+    return x
+
+
+def check_positive(name: str, value: Any) -> float | sp.Expr:
+    """A finite number > 0, or a sympy expression not known to be <= 0.
+
+    Used for lengths, moduli, areas and second moments of area.
+    """
+    x = check_real(name, value)
+    if isinstance(x, sp.Basic):
+        if x.is_positive is False:
+            raise InvalidParameterError(name, value, "must be > 0")
+        return x
+    if not x > 0:
+        raise InvalidParameterError(name, value, "must be > 0")
+    return x
+
+
+def check_nonnegative(name: str, value: Any) -> float | sp.Expr:
+    """A finite number >= 0, or a sympy expression not known to be negative."""
+    x = check_real(name, value)
+    if isinstance(x, sp.Basic):
+        if x.is_nonnegative is False:
+            raise InvalidParameterError(name, value, "must be >= 0")
+        return x
+    if x < 0:
+        raise InvalidParameterError(name, value, "must be >= 0")
+    return x
+
+
+def check_stiffness(name: str, value: Any) -> float | sp.Expr:
+    """A joint stiffness: >= 0, where 0 is passive and ``inf``/``oo`` rigid."""
+    x = _as_scalar(name, value)
+    if is_infinite(x):
+        return sp.oo if isinstance(x, sp.Basic) else math.inf
+    reason = "must be >= 0 (0 is a passive joint, inf a rigid one)"
+    if isinstance(x, sp.Basic):
+        if x.is_nonnegative is False:
+            raise InvalidParameterError(name, value, reason)
+        return x
+    if x < 0 or math.isinf(x):
+        raise InvalidParameterError(name, value, reason)
+    return x
+
+
+def check_compliance(name: str, value: Any) -> float | sp.Expr:
+    """A compliance: finite and >= 0, where 0 is a rigid element."""
+    x = _as_scalar(name, value)
+    reason = "must be finite and >= 0 (0 is a rigid element)"
+    if isinstance(x, sp.Basic):
+        if x == sp.oo or x.is_nonnegative is False:
+            raise InvalidParameterError(name, value, reason)
+        return x
+    if x < 0 or math.isinf(x):
+        raise InvalidParameterError(name, value, reason)
+    return x
+
+
+def check_array(name: str, value: Any, shape: tuple[int | None, ...],
+                *, allow_batch: bool = False) -> np.ndarray:
+    """A float array of the given trailing shape (``None`` matches any size).
+
+    Parameters
+    ----------
+    name : str
+        Parameter name for the error message.
+    value : array_like
+        The input.
+    shape : tuple of int or None
+        Required shape, or required trailing shape when ``allow_batch``.
+    allow_batch : bool
+        Accept any number of leading batch dimensions.
+
+    Returns
+    -------
+    ndarray of float
+    """
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(name, value, "must be an array of real numbers") from None
+    expected = "(..., " + ", ".join("n" if s is None else str(s) for s in shape) + ")" \
+        if allow_batch else "(" + ", ".join("n" if s is None else str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+    nd = len(shape)
+    if arr.ndim < nd or (not allow_batch and arr.ndim != nd):
+        raise ShapeError(name, arr, expected)
+    for got, want in zip(arr.shape[arr.ndim - nd:], shape):
+        if want is not None and got != want:
+            raise ShapeError(name, arr, expected)
+    if np.isnan(arr).any():
+        raise InvalidParameterError(name, value, "must not contain NaN")
+    return arr

@@ -1,0 +1,94 @@
+"""Exceptions raised by stiffkit.
+
+Every error names the parameter and the value at fault, so that a message
+read on its own tells the user what to change::
+
+    >>> from stiffkit.errors import InvalidParameterError
+    >>> raise InvalidParameterError("k11", -2.0, "must be >= 0")
+    Traceback (most recent call last):
+    ...
+    stiffkit.errors.InvalidParameterError: k11 = -2.0: must be >= 0
+"""
+from __future__ import annotations
+
+from typing import Any
+
+__all__ = [
+    "StiffkitError",
+    "InvalidParameterError",
+    "ShapeError",
+    "SingularStiffnessError",
+    "UnreachableError",
+]
+
+
+def _short_repr(value: Any, limit: int = 80) -> str:
+    text = repr(value)
+    if len(text) > limit:
+        text = text[: limit - 3] + "..."
+    return text
+
+
+class StiffkitError(Exception):
+    """Base class of every error that stiffkit raises on purpose."""
+
+
+class InvalidParameterError(StiffkitError, ValueError):
+    """A parameter has a value that the model cannot accept.
+
+    Parameters
+    ----------
+    name : str
+        Name of the parameter as the user passed it (for example ``"k11"``
+        or ``"arms[1].links[0].E"``).
+    value : object
+        The offending value.
+    reason : str
+        What is wrong, phrased as a requirement (``"must be > 0"``).
+    """
+
+    def __init__(self, name: str, value: Any, reason: str):
+        self.name = name
+        self.value = value
+        self.reason = reason
+        super().__init__(f"{name} = {_short_repr(value)}: {reason}")
+
+
+class ShapeError(InvalidParameterError):
+    """An array parameter has the wrong shape."""
+
+    def __init__(self, name: str, value: Any, expected: str):
+        shape = getattr(value, "shape", None)
+        shown = f"array of shape {shape}" if shape is not None else value
+        self.expected = expected
+        super().__init__(name, shown, f"expected shape {expected}")
+
+
+class SingularStiffnessError(StiffkitError, ArithmeticError):
+    """A stiffness matrix is singular where its inverse was asked for.
+
+    Parameters
+    ----------
+    name : str
+        What is singular (for example ``"stiffness of Mechanism"``).
+    value : object
+        The singular matrix (or a summary of it).
+    reason : str, optional
+        Why it is singular, or what the user can do.
+    """
+
+    def __init__(self, name: str, value: Any, reason: str = "is singular"):
+        self.name = name
+        self.value = value
+        self.reason = reason
+        super().__init__(f"{name} = {_short_repr(value, 200)}: {reason}")
+
+
+class UnreachableError(StiffkitError, ValueError):
+    """A pose lies outside the reachable workspace of a mechanism."""
+
+    def __init__(self, name: str, value: Any, reason: str = "is out of reach"):
+        self.name = name
+        self.value = value
+        self.reason = reason
+        super().__init__(f"{name} = {_short_repr(value)}: {reason}")
