@@ -1,0 +1,1 @@
+"""Finite-element models built from stiffkit mechanisms (independent checks)."""
