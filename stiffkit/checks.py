@@ -63,7 +63,7 @@ def _as_scalar(name: str, value: Any) -> float | sp.Expr:
     if isinstance(value, sp.Basic):
         if not isinstance(value, sp.Expr):
             raise InvalidParameterError(name, value, "must be a sympy expression")
-        if value.is_real is False or value.has(sp.nan, sp.zoo):
+        if value.is_extended_real is False or value.has(sp.nan, sp.zoo):
             raise InvalidParameterError(name, value, "must be real")
         if isinstance(value, sp.Number) and value.is_finite:
             return float(value)

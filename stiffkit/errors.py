@@ -59,9 +59,10 @@ class ShapeError(InvalidParameterError):
 
     def __init__(self, name: str, value: Any, expected: str):
         shape = getattr(value, "shape", None)
-        shown = f"array of shape {shape}" if shape is not None else value
-        self.expected = expected
-        super().__init__(name, shown, f"expected shape {expected}")
+        shown = f"array of shape {shape}" if shape is not None else _short_repr(value)
+        self.name, self.value, self.expected = name, value, expected
+        self.reason = f"expected shape {expected}"
+        StiffkitError.__init__(self, f"{name} = {shown}: {self.reason}")
 
 
 class SingularStiffnessError(StiffkitError, ArithmeticError):
