@@ -37,6 +37,10 @@ from .continuum import link_rectangles
 __all__ = ["beam_compliance"]
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> float:
+    return float(a[0] * b[1] - a[1] * b[0])
+
+
 def beam_compliance(mechanism: Any, *, shear: bool = False, nu: float = 0.3,
                     kappa: float = 5 / 6, corner: float = 0.0, end: float = 0.0,
                     weld_joints: bool = False) -> np.ndarray:
@@ -92,9 +96,9 @@ def beam_compliance(mechanism: Any, *, shear: bool = False, nu: float = 0.3,
             d = r.direction
             o0 = o1 = 0.0
             if j > 0:
-                o0 = corner * arm_rects[j - 1].height / 2 * abs(np.cross(arm_rects[j - 1].direction, d))
+                o0 = corner * arm_rects[j - 1].height / 2 * abs(_cross(arm_rects[j - 1].direction, d))
             if j < n - 1:
-                o1 = corner * arm_rects[j + 1].height / 2 * abs(np.cross(d, arm_rects[j + 1].direction))
+                o1 = corner * arm_rects[j + 1].height / 2 * abs(_cross(d, arm_rects[j + 1].direction))
             else:
                 o1 = end
             L = r.length - o0 - o1
