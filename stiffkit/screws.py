@@ -322,8 +322,8 @@ def transfer(K: Any, q: Any) -> np.ndarray:
     --------
     >>> import numpy as np
     >>> K = np.diag([1.0, 1, 1, 0, 0, 0])       # three translational springs at the origin
-    >>> transfer(K, [0, 0, 2])[0, 4]               # f_x per rotation about y at z = 2
-    np.float64(2.0)
+    >>> float(transfer(K, [0, 0, 2])[0, 4])        # f_x per rotation about y, seen from z = 2
+    -2.0
     """
     K = check_spatial_stiffness("K", K, definite=False)
     D = np.block([[_I3, _Z3], [-skew(q), _I3]])
@@ -480,6 +480,9 @@ def compliant_axes(K: Any, *, rtol: float = 1e-8, detail: bool = False) -> list:
             basis = Vt[s <= 100.0 * rtol]             # stacked rows have norm <= 1
             if len(basis) == 0:
                 continue
+            # canonical basis of the family (as in eigenscrews): row j has zero
+            # components 0..j-1, so a family does not come out in a random rotation
+            _, basis = np.linalg.qr(basis)
             for v in basis:
                 n = _sign_fix(v / np.linalg.norm(v))
                 m0 = K21 @ n / a
