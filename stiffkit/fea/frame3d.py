@@ -206,6 +206,15 @@ def frame_model(mechanism: Any, *, tol: float = 1e-9):
             model.add_member(mem["name"], mem["i"], mem["j"], mat, f"{mem['name']}_sec", rotation=rot)
             if any(mem["rel"]):
                 model.def_releases(mem["name"], *mem["rel"])
+                member = model.members[mem["name"]]
+                k22 = member._partition(member._ke_unc())[3]
+                if k22.size and np.linalg.matrix_rank(k22) < k22.shape[0]:
+                    names = [f"{n}{e}" for e in "ij" for n in ("Dx", "Dy", "Dz", "Rx", "Ry", "Rz")]
+                    rel = [names[k] for k in range(12) if mem["rel"][k]]
+                    raise InvalidParameterError(
+                        f"arms[{i}] member {mem['name']} releases", rel,
+                        "make the member a mechanism on its own (e.g. the same release at both "
+                        "ends); PyNite cannot condense it")
     for d in _DIRS:
         model.add_node_load("T", d, 1.0, case=d)
         model.add_load_combo(d, {d: 1.0})
