@@ -502,15 +502,13 @@ class PUU3:
 
 
 # ---------------------------------------------------------------------- numba kernel
-def _sym_eig_minmax(K, d, e):  # pragma: no cover - compiled
+def _sym_eig_minmax(K, d, e, v, pv):  # pragma: no cover - compiled
     """Min and max eigenvalue of a symmetric 6x6 K (overwritten).
 
     Householder tridiagonalisation, then implicit QL with Wilkinson-type
     shifts (the eigenvalue part of Numerical Recipes' tred2/tqli).
     """
     n = 6
-    v = np.empty(n)
-    pv = np.empty(n)
     for k in range(n - 2):
         m = n - k - 1
         alpha = 0.0
@@ -566,7 +564,7 @@ def _sym_eig_minmax(K, d, e):  # pragma: no cover - compiled
             if it > 60:
                 break
             g = (d[l + 1] - d[l]) / (2.0 * e[l])
-            r = math.hypot(g, 1.0)
+            r = math.sqrt(g * g + 1.0)
             g = d[m] - d[l] + e[l] / (g + math.copysign(r, g))
             s = 1.0
             c = 1.0
@@ -576,7 +574,7 @@ def _sym_eig_minmax(K, d, e):  # pragma: no cover - compiled
             while i >= l:
                 f = s * e[i]
                 b = c * e[i]
-                r = math.hypot(f, g)
+                r = math.sqrt(f * f + g * g)
                 e[i + 1] = r
                 if r == 0.0:
                     d[i + 1] -= p
@@ -608,6 +606,28 @@ def _sym_eig_minmax(K, d, e):  # pragma: no cover - compiled
 
 def _extremes_body(P, prm, limits, out):  # pragma: no cover - compiled
     N = P.shape[0]
+    chunk = 512
+    nchunk = (N + chunk - 1) // chunk
+    for ch in _prange(nchunk):
+        K = np.empty((6, 6))
+        dd = np.empty(6)
+        ee = np.empty(6)
+        row = np.empty(6)
+        v = np.empty(6)
+        pv = np.empty(6)
+        for n in range(ch * chunk, min(N, (ch + 1) * chunk)):
+            ok = _assemble(P[n, 0], P[n, 1], P[n, 2], prm, limits, K, row)
+            if not ok:
+                out[n, 0] = np.nan
+                out[n, 1] = np.nan
+                continue
+            lo, hi = _sym_eig_minmax(K, dd, ee, v, pv)
+            out[n, 0] = lo
+            out[n, 1] = hi
+
+
+def _assemble(px, py, pz, prm, limits, K, row):  # pragma: no cover - compiled
+    """K = J^T chi J at one pose into K (6x6); False if out of reach or singular."""
     l = prm[45]
     stroke = prm[46]
     cos_cone = prm[47]
@@ -615,90 +635,75 @@ def _extremes_body(P, prm, limits, out):  # pragma: no cover - compiled
     C_leg = prm[49]
     C_tor = prm[50]
     W = prm[51]
-    for n in _prange(N):
-        K = np.zeros((6, 6))
-        dd = np.empty(6)
-        ee = np.empty(6)
-        row = np.empty(6)
-        bad = False
-        for i in range(3):
-            a0 = prm[3 * i]
-            b0 = prm[9 + 3 * i]
-            h0 = prm[18 + 3 * i]
-            ex = P[n, 0] + prm[9 + 3 * i] - prm[3 * i]
-            ey = P[n, 1] + prm[10 + 3 * i] - prm[3 * i + 1]
-            ez = P[n, 2] + prm[11 + 3 * i] - prm[3 * i + 2]
-            hx = prm[18 + 3 * i]
-            hy = prm[19 + 3 * i]
-            hz = prm[20 + 3 * i]
-            he = hx * ex + hy * ey + hz * ez
-            e2 = ex * ex + ey * ey + ez * ez
-            disc = he * he - e2 + l * l
-            if not disc >= 0.0:
-                bad = True
-                break
-            sq = math.sqrt(disc)
-            if he + sq > 0.0:
-                d = (e2 - l * l) / (he + sq)
-            else:
-                d = he - sq
-            kx = (ex - d * hx) / l
-            ky = (ey - d * hy) / l
-            kz = (ez - d * hz) / l
-            if limits:
-                ck = kx * prm[36 + 3 * i] + ky * prm[37 + 3 * i] + kz * prm[38 + 3 * i]
-                if abs(d) > stroke * (1 + 1e-12) or ck < cos_cone - 1e-12:
-                    bad = True
-                    break
-            kh = sq / l
-            s2x = prm[27 + 3 * i]
-            s2y = prm[28 + 3 * i]
-            s2z = prm[29 + 3 * i]
-            ks = kx * s2x + ky * s2y + kz * s2z
-            kr2 = 1.0 - ks * ks
-            if kh < 1e-12 or kr2 < 1e-24:
-                bad = True
-                break
-            kr = math.sqrt(kr2)
-            bx = prm[9 + 3 * i]
-            by = prm[10 + 3 * i]
-            bz = prm[11 + 3 * i]
-            row[0] = kx
-            row[1] = ky
-            row[2] = kz
-            row[3] = W * (by * kz - bz * ky)
-            row[4] = W * (bz * kx - bx * kz)
-            row[5] = W * (bx * ky - by * kx)
-            Ka = 1.0 / (kh * C_drive + C_leg) / (kh * kh)
-            for r_ in range(6):
-                for c_ in range(r_, 6):
-                    K[r_, c_] += Ka * row[r_] * row[c_]
-            Kc = 1.0 / (C_tor * kr) / kr2
-            rx = kx - ks * s2x
-            ry = ky - ks * s2y
-            rz = kz - ks * s2z
-            K[3, 3] += Kc * rx * rx
-            K[3, 4] += Kc * rx * ry
-            K[3, 5] += Kc * rx * rz
-            K[4, 4] += Kc * ry * ry
-            K[4, 5] += Kc * ry * rz
-            K[5, 5] += Kc * rz * rz
-            _ = a0 + b0 + h0
-        if bad:
-            out[n, 0] = np.nan
-            out[n, 1] = np.nan
-            continue
+    for r_ in range(6):
+        for c_ in range(6):
+            K[r_, c_] = 0.0
+    for i in range(3):
+        ex = px + prm[9 + 3 * i] - prm[3 * i]
+        ey = py + prm[10 + 3 * i] - prm[3 * i + 1]
+        ez = pz + prm[11 + 3 * i] - prm[3 * i + 2]
+        hx = prm[18 + 3 * i]
+        hy = prm[19 + 3 * i]
+        hz = prm[20 + 3 * i]
+        he = hx * ex + hy * ey + hz * ez
+        e2 = ex * ex + ey * ey + ez * ez
+        disc = he * he - e2 + l * l
+        if not disc >= 0.0:
+            return False
+        sq = math.sqrt(disc)
+        if he + sq > 0.0:
+            d = (e2 - l * l) / (he + sq)
+        else:
+            d = he - sq
+        kx = (ex - d * hx) / l
+        ky = (ey - d * hy) / l
+        kz = (ez - d * hz) / l
+        if limits:
+            ck = kx * prm[36 + 3 * i] + ky * prm[37 + 3 * i] + kz * prm[38 + 3 * i]
+            if abs(d) > stroke * (1 + 1e-12) or ck < cos_cone - 1e-12:
+                return False
+        kh = sq / l
+        s2x = prm[27 + 3 * i]
+        s2y = prm[28 + 3 * i]
+        s2z = prm[29 + 3 * i]
+        ks = kx * s2x + ky * s2y + kz * s2z
+        kr2 = 1.0 - ks * ks
+        if kh < 1e-12 or kr2 < 1e-24:
+            return False
+        kr = math.sqrt(kr2)
+        bx = prm[9 + 3 * i]
+        by = prm[10 + 3 * i]
+        bz = prm[11 + 3 * i]
+        row[0] = kx
+        row[1] = ky
+        row[2] = kz
+        row[3] = W * (by * kz - bz * ky)
+        row[4] = W * (bz * kx - bx * kz)
+        row[5] = W * (bx * ky - by * kx)
+        Ka = 1.0 / (kh * C_drive + C_leg) / (kh * kh)
         for r_ in range(6):
-            for c_ in range(r_):
-                K[r_, c_] = K[c_, r_]
-        lo, hi = _sym_eig_minmax(K, dd, ee)
-        out[n, 0] = lo
-        out[n, 1] = hi
+            for c_ in range(r_, 6):
+                K[r_, c_] += Ka * row[r_] * row[c_]
+        Kc = 1.0 / (C_tor * kr) / kr2
+        rx = kx - ks * s2x
+        ry = ky - ks * s2y
+        rz = kz - ks * s2z
+        K[3, 3] += Kc * rx * rx
+        K[3, 4] += Kc * rx * ry
+        K[3, 5] += Kc * rx * rz
+        K[4, 4] += Kc * ry * ry
+        K[4, 5] += Kc * ry * rz
+        K[5, 5] += Kc * rz * rz
+    for r_ in range(6):
+        for c_ in range(r_):
+            K[r_, c_] = K[c_, r_]
+    return True
 
 
 if HAVE_NUMBA:
     _prange = _numba.prange
-    _sym_eig_minmax = _numba.njit(cache=True, fastmath=False)(_sym_eig_minmax)
+    _sym_eig_minmax = _numba.njit(cache=True)(_sym_eig_minmax)
+    _assemble = _numba.njit(cache=True)(_assemble)
     _extremes_kernel = _numba.njit(cache=True, parallel=True, fastmath=False)(_extremes_body)
 else:  # pragma: no cover
     _prange = range
