@@ -16,7 +16,8 @@ from ..errors import InvalidParameterError
 from .continuum import solve_continuum
 from .corrections import beam_compliance
 
-__all__ = ["case_with_section", "compare_case", "percent_difference", "claim_check", "height_sweep"]
+__all__ = ["case_with_section", "compare_case", "percent_difference", "claim_check", "height_sweep",
+           "side_by_side"]
 
 
 def case_with_section(case: str, height: float | None = None, width: float | None = None) -> Any:
@@ -108,3 +109,35 @@ def height_sweep(case: str, heights: Sequence[float], n_thick: int = 3, nu: floa
         cont.append(percent_difference(solve_continuum(m, n_thick=n_thick, nu=nu).compliance, Cp))
         timo.append(percent_difference(beam_compliance(m, shear=True, nu=nu), Cp))
     return dict(heights=np.asarray(heights, float), continuum=np.array(cont), timoshenko=np.array(timo))
+
+
+def side_by_side(matrices: dict, scale: float, digits: int = 4, width: int = 10) -> str:
+    """Text block of 3x3 matrices next to each other, all divided by ``scale``.
+
+    Parameters
+    ----------
+    matrices : dict label -> (3, 3) array
+    scale : float
+        Common factor (for example ``1e-7``); shown in the header.
+    digits : int
+        Digits after the decimal point.
+    width : int
+        Column width.
+
+    Returns
+    -------
+    str
+    """
+    labels = list(matrices)
+    mats = [np.asarray(matrices[k], float) / scale for k in labels]
+    block = 3 * width + 2
+    head = "   ".join(f"{k:^{block}}" for k in labels)
+    lines = [f"(all x {scale:.0e})", head]
+    for i in range(3):
+        row = []
+        for M in mats:
+            cells = "".join(("nan".rjust(width) if np.isnan(v) else f"{v:{width}.{digits}f}")
+                            for v in M[i])
+            row.append(f"[{cells} ]")
+        lines.append("   ".join(row))
+    return "\n".join(lines)

@@ -499,7 +499,8 @@ def solve_continuum(mechanism: Any, *, n_thick: int = 4, aspect: float = 2.0,
         compliance=C, compliance_boundary=Cb, mesh=mesh, basis=basis, displacements=U,
         ndofs=N, n_elements=mesh.t.shape[1], seconds=time.perf_counter() - t0,
         params=dict(n_thick=int(n_thick), aspect=float(aspect), nu=nu,
-                    rigid_halfsize=info["halfs"], boundary_points=pts),
+                    rigid_halfsize=info["halfs"], boundary_points=pts,
+                    rigid_dofs=slave, clamped_dofs=np.nonzero(clamped)[0], point=point.copy()),
     )
 
 

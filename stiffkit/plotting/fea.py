@@ -8,7 +8,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["plot_deformed", "plot_convergence", "auto_scale"]
+__all__ = ["plot_deformed", "plot_convergence", "plot_mesh", "auto_scale"]
 
 _LOADS = ("$f_x$", "$f_y$", "$m_z$")
 
@@ -129,4 +129,46 @@ def plot_convergence(n_thick: Sequence[int], compliances: Sequence[np.ndarray] |
     ax.set_ylabel("relative change (%) " + ("vs finest mesh" if reference == "finest" else "vs next mesh"))
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
+    return ax
+
+
+def plot_mesh(result: Any, ax: Any = None, title: str | None = None) -> Any:
+    """The continuum mesh with the clamped faces, the rigid region and P marked.
+
+    Parameters
+    ----------
+    result : stiffkit.fea.continuum.ContinuumResult
+    ax : matplotlib Axes, optional
+    title : str, optional
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import PolyCollection
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(5, 4), layout="constrained")
+    mesh = result.mesh
+    p = mesh.p * 1e3
+    quads = p[:, mesh.t].transpose(2, 1, 0)
+    ax.add_collection(PolyCollection(quads, facecolors="0.92", edgecolors="0.35", linewidths=0.3))
+    b = result.basis
+    loc = b.doflocs * 1e3
+    rig = result.params.get("rigid_dofs")
+    if rig is not None:
+        ax.plot(loc[0, rig], loc[1, rig], "s", ms=1.8, color="tab:orange", label="rigid region (tied to P)")
+    cl = result.params.get("clamped_dofs")
+    if cl is not None:
+        ax.plot(loc[0, cl], loc[1, cl], "|", ms=6, color="tab:blue", label="clamped")
+    P = result.params.get("point")
+    if P is not None:
+        ax.plot(P[0] * 1e3, P[1] * 1e3, "x", color="tab:red", ms=8, mew=2, label="P")
+    ax.autoscale_view()
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_title(title or f"{mesh.t.shape[1]} Q2 elements, {result.ndofs} unknowns")
+    ax.legend(fontsize=7, loc="best")
     return ax
