@@ -209,6 +209,18 @@ class Eigenscrews:
         W = self.screws
         return (W * self.spring_constant) @ W.T
 
+    def table(self) -> str:
+        """A plain-text table of the six screw springs (as Li & Xu Table 3, SI units)."""
+        def vec(v):
+            return "[" + ", ".join(f"{round(float(x), 4) + 0.0:+.4f}" for x in v) + "]"
+        lines = ["spring  lambda (N)     h (m)      k (N/m)     n                            "
+                 "r (m)                        p = -2 pi h (m)"]
+        for i in range(6):
+            lines.append(f"s{i + 1}   {self.eigenstiffness[i]:+.5e}  {self.pitch[i]:+.6f}  "
+                         f"{self.spring_constant[i]:.5e}  {vec(self.direction[i])}  "
+                         f"{vec(self.point[i])}  {self.helical_pitch[i]:+.5f}")
+        return "\n".join(lines)
+
 
 def _clusters(values: np.ndarray, atol: float) -> list[np.ndarray]:
     """Index groups of ``values`` closer than ``atol`` to a neighbour (single linkage)."""

@@ -19,7 +19,7 @@ def test_helix_handedness(right):
     pts = helix([0, 0, 0], n, length=1.0, radius=0.1, turns=2, right_handed=right)
     d = np.diff(pts, axis=0)
     # right-handed: turning counter-clockwise about n while advancing along n
-    turning = np.cross(pts[:-1, :2], d[:, :2]).sum()
+    turning = (pts[:-1, 0] * d[:, 1] - pts[:-1, 1] * d[:, 0]).sum()
     assert np.all(d[:, 2] > 0)
     assert (turning > 0) == right
     np.testing.assert_allclose(np.linalg.norm(pts[:, :2], axis=1), 0.1)
