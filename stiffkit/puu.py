@@ -581,8 +581,9 @@ def _sym_eig_minmax(K, d, e, v, pv):  # pragma: no cover - compiled
                     e[m] = 0.0
                     underflow = True
                     break
-                s = f / r
-                c = g / r
+                rinv = 1.0 / r
+                s = f * rinv
+                c = g * rinv
                 g = d[i + 1] - p
                 r = (d[i] - g) * s + 2.0 * c * b
                 p = s * r
@@ -681,30 +682,33 @@ def _assemble(px, py, pz, prm, limits, K, row):  # pragma: no cover - compiled
         row[4] = W * (bz * kx - bx * kz)
         row[5] = W * (bx * ky - by * kx)
         Ka = 1.0 / (kh * C_drive + C_leg) / (kh * kh)
+        # stored in reversed order (index 5 - j): the small rotational
+        # entries first, which the QL iteration of _sym_eig_minmax prefers
         for r_ in range(6):
             for c_ in range(r_, 6):
-                K[r_, c_] += Ka * row[r_] * row[c_]
+                K[5 - c_, 5 - r_] += Ka * row[r_] * row[c_]
         Kc = 1.0 / (C_tor * kr) / kr2
         rx = kx - ks * s2x
         ry = ky - ks * s2y
         rz = kz - ks * s2z
-        K[3, 3] += Kc * rx * rx
-        K[3, 4] += Kc * rx * ry
-        K[3, 5] += Kc * rx * rz
-        K[4, 4] += Kc * ry * ry
-        K[4, 5] += Kc * ry * rz
-        K[5, 5] += Kc * rz * rz
+        K[2, 2] += Kc * rx * rx
+        K[1, 2] += Kc * rx * ry
+        K[0, 2] += Kc * rx * rz
+        K[1, 1] += Kc * ry * ry
+        K[0, 1] += Kc * ry * rz
+        K[0, 0] += Kc * rz * rz
     for r_ in range(6):
-        for c_ in range(r_):
-            K[r_, c_] = K[c_, r_]
+        for c_ in range(r_ + 1, 6):
+            K[c_, r_] = K[r_, c_]
     return True
 
 
 if HAVE_NUMBA:
     _prange = _numba.prange
-    _sym_eig_minmax = _numba.njit(cache=True)(_sym_eig_minmax)
-    _assemble = _numba.njit(cache=True)(_assemble)
-    _extremes_kernel = _numba.njit(cache=True, parallel=True, fastmath=False)(_extremes_body)
+    _FM = {"contract"}
+    _sym_eig_minmax = _numba.njit(cache=True, fastmath=_FM)(_sym_eig_minmax)
+    _assemble = _numba.njit(cache=True, fastmath=_FM)(_assemble)
+    _extremes_kernel = _numba.njit(cache=True, parallel=True, fastmath=_FM)(_extremes_body)
 else:  # pragma: no cover
     _prange = range
     _extremes_kernel = None
