@@ -20,7 +20,8 @@ What is modelled, and how exactly
   in-plane rotations (``Iy = Iz = 0``: no bending, so no other in-plane
   coupling).  The two sides share their in-plane translation (an exact
   constraint, below).  A **passive joint** is a release: the two sides'
-  rotations are simply not connected.  A **rigid joint** merges the two
+  rotations are simply not connected.  Each arm lives in its own band of z
+  levels, so that PyNite never splits a member at a node of another arm.  A **rigid joint** merges the two
   sides into one node.  At the base, a spring is PyNite's rotational support
   spring, a rigid joint a fixed support, a passive joint a pinned support.
 * **Exact constraints** (PyNite has none, so they are imposed on PyNite's
@@ -126,7 +127,8 @@ class FrameModel:
         for i, arm in enumerate(mechanism.arms):
             pts = [np.array([float(x), float(y)]) for x, y in arm.points]
             m = len(pts)
-            z = 0.0
+            z = float(i)  # one band of levels per arm: no node of one arm lies on
+            #               another arm's member (PyNite splits members at such nodes)
             incoming = None  # node on the incoming side of the current joint
             outgoing_nodes = []
             for j in range(m):
