@@ -40,6 +40,8 @@ __all__ = [
     "global_extremes",
     "design_sweep",
     "SWEEP_RANGES",
+    "workspace",
+    "plane_trajectory",
 ]
 
 VARIANTS = ("K", "homogenized", "translational")
@@ -195,3 +197,49 @@ def design_sweep(param: str, values: Any, base: dict | None = None, edge: float 
     if bar is not None:
         bar.close()
     return out
+
+
+def workspace(model: PUU3, lo: Iterable[float] = (-0.16, -0.16, -0.42),
+              hi: Iterable[float] = (0.16, 0.16, 0.0), step: float = 0.005) -> dict[str, np.ndarray]:
+    """Reachable workspace on a grid (Fig. 4, the paper's cell-by-cell search).
+
+    Returns
+    -------
+    dict
+        ``grid`` (nx, ny, nz, 3) poses, ``mask`` (nx, ny, nz) reachable,
+        ``boundary`` (m, 3) reachable cells with an unreachable neighbour,
+        ``volume`` reachable volume (m^3, cell count times step^3),
+        ``touches_box`` whether the mask reaches the grid's edge (enlarge it).
+    """
+    G = box_grid(lo, hi, step)
+    ok = model.within_limits(G)
+    pad = np.pad(ok, 1, constant_values=False)
+    inner = ok.copy()
+    for ax in range(3):
+        for sh in (1, -1):
+            inner &= np.roll(pad, sh, axis=ax)[1:-1, 1:-1, 1:-1]
+    edge = ok.copy()
+    edge[1:-1, 1:-1, 1:-1] = False
+    return {"grid": G, "mask": ok, "boundary": G[ok & ~inner], "volume": float(ok.sum()) * step ** 3,
+            "touches_box": bool(edge.any())}
+
+
+def plane_trajectory(centre: Iterable[float], radius: float = 0.04, n: int = 201) -> tuple[np.ndarray, np.ndarray]:
+    """A circle of the given radius in the plane x = centre_x, run at constant speed.
+
+    The paper does not give its Fig. 5 trajectory; this is the one the chapter
+    uses.  Starts at the top (largest z) and runs towards +y.
+
+    Returns
+    -------
+    t : ndarray, shape (n,)
+        Parameter in [0, 1].
+    P : ndarray, shape (n, 3)
+        Poses (m).
+    """
+    radius = check_positive("radius", radius)
+    c = np.asarray(centre, float)
+    t = np.linspace(0.0, 1.0, int(n))
+    ang = 2 * np.pi * t
+    P = np.stack([np.full_like(t, c[0]), c[1] + radius * np.sin(ang), c[2] + radius * np.cos(ang)], axis=-1)
+    return t, P

@@ -1,0 +1,276 @@
+"""Figures of the 3-PUU chapter (Li & Xu 2008): the machine in 3-D, its workspace
+(Fig. 4), the compliant displacements (Figs. 5-6), the eigenvalue maps (Fig. 7)
+and the design sweeps (Fig. 8).
+
+The functions only draw what :mod:`stiffkit.puu` and :mod:`stiffkit.indices`
+compute.  Lengths are drawn in mm, stiffnesses in the units of K.
+"""
+from __future__ import annotations
+
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+__all__ = ["draw_machine", "plot_workspace_3d", "plot_workspace_sections", "plot_eigen_maps",
+           "plot_sweeps", "plot_trajectory", "plot_displacements"]
+
+_LEG_COLOURS = ("tab:red", "tab:green", "tab:blue")
+
+
+def _ax3d(ax: Any, figsize=(6, 5.5)) -> Any:
+    import matplotlib.pyplot as plt
+    if ax is None:
+        fig = plt.figure(figsize=figsize, layout="constrained")
+        ax = fig.add_subplot(projection="3d")
+    return ax
+
+
+def draw_machine(model: Any, p: Any | None = None, ax: Any = None, title: str | None = None,
+                 show_frames: bool = True) -> Any:
+    """The machine at pose p in 3-D: base circle, rails (full stroke), sliders, legs, platform.
+
+    Parameters
+    ----------
+    model : stiffkit.puu.PUU3
+    p : array_like, shape (3,), optional
+        Platform centre (m); home by default.  Must be reachable.
+    ax : 3-D Axes, optional
+    title : str, optional
+    show_frames : bool
+        Draw the base frame O{x, y, z} and the platform frame at P.
+
+    Returns
+    -------
+    matplotlib 3-D Axes
+    """
+    ax = _ax3d(ax)
+    p = model.home() if p is None else np.asarray(p, float)
+    d = model.ik(p)                              # raises if out of reach
+    L = model.legs(p)
+    mm = 1e3
+    t = np.linspace(0, 2 * np.pi, 121)
+    ax.plot(model.a * np.cos(t) * mm, model.a * np.sin(t) * mm, 0 * t, color="0.6", lw=0.8)
+    A = L["A"]
+    tri = np.vstack([A, A[:1]]) * mm
+    ax.plot(tri[:, 0], tri[:, 1], tri[:, 2], color="0.3", lw=1.5, label="base $A_1A_2A_3$")
+    for i in range(3):
+        c = _LEG_COLOURS[i]
+        r0 = (A[i] - model.stroke * model.h[i]) * mm
+        r1 = (A[i] + model.stroke * model.h[i]) * mm
+        ax.plot(*zip(r0, r1), color="0.45", lw=4, alpha=0.5, solid_capstyle="butt")
+        C, B = L["C"][i] * mm, L["B"][i] * mm
+        ax.plot(*zip(C, B), color=c, lw=2.5, label=f"leg {i + 1} ($d_{i + 1}$ = {d[i] * mm:.1f} mm)")
+        ax.scatter(*C, color=c, s=30, depthshade=False)
+        ax.scatter(*B, color=c, s=18, depthshade=False)
+        ax.text(*(A[i] * mm * 1.08), f"$A_{i + 1}$", fontsize=8)
+    Bp = np.vstack([L["B"], L["B"][:1]]) * mm
+    ax.plot(Bp[:, 0], Bp[:, 1], Bp[:, 2], color="k", lw=1.8)
+    ax.plot_trisurf(L["B"][:, 0] * mm, L["B"][:, 1] * mm, L["B"][:, 2] * mm, color="0.8", alpha=0.5)
+    ax.scatter(*(p * mm), color="k", s=25, marker="x", depthshade=False)
+    ax.text(*(p * mm + [0, 0, -25]), "P", fontsize=9)
+    if show_frames:
+        s = 0.6 * model.b * mm
+        for origin in (np.zeros(3), p * mm):
+            for e, col in zip(np.eye(3), ("r", "g", "b")):
+                ax.quiver(*origin, *(s * e), color=col, lw=1, arrow_length_ratio=0.15)
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_zlabel("z (mm)")
+    lim = 1.1 * model.a * mm
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    zlo = min(p[2] * mm - 30, float(np.min(L["C"][:, 2])) * mm - 30)
+    ax.set_zlim(zlo, 40)
+    ax.set_box_aspect((2 * lim, 2 * lim, 40 - zlo))
+    ax.legend(loc="upper left", fontsize=7)
+    ax.set_title(title or f"3-PUU at P = ({p[0] * mm:.0f}, {p[1] * mm:.0f}, {p[2] * mm:.0f}) mm")
+    return ax
+
+
+def plot_workspace_3d(points: np.ndarray, ax: Any = None, cube: np.ndarray | None = None,
+                      title: str = "Reachable workspace", max_points: int = 6000) -> Any:
+    """Scatter of the boundary of a reachable set (Fig. 4).
+
+    Parameters
+    ----------
+    points : ndarray, shape (n, 3)
+        Reachable poses (m); typically the boundary cells of the grid mask.
+    cube : ndarray, shape (2, 3), optional
+        Lower and upper corner of the usable cube to outline (m).
+    max_points : int
+        Subsample (seeded) to keep the figure light.
+    """
+    ax = _ax3d(ax)
+    pts = np.asarray(points, float)
+    if len(pts) > max_points:
+        pts = pts[np.random.default_rng(0).choice(len(pts), max_points, replace=False)]
+    mm = 1e3
+    sc = ax.scatter(pts[:, 0] * mm, pts[:, 1] * mm, pts[:, 2] * mm, c=pts[:, 2] * mm, s=2,
+                    cmap="viridis", alpha=0.6, depthshade=False)
+    if cube is not None:
+        lo, hi = np.asarray(cube, float) * mm
+        import itertools
+        corners = np.array(list(itertools.product(*zip(lo, hi))))
+        for i, j in itertools.combinations(range(8), 2):
+            if np.sum(corners[i] != corners[j]) == 1:
+                ax.plot(*zip(corners[i], corners[j]), color="k", lw=1)
+    ax.figure.colorbar(sc, ax=ax, shrink=0.6, label="z (mm)")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_zlabel("z (mm)")
+    ax.set_title(title)
+    ax.set_box_aspect(np.ptp(pts, axis=0) + 1e-9)
+    return ax
+
+
+def plot_workspace_sections(model: Any, z_values: Sequence[float], half: float = 0.15,
+                            n: int = 121, xz_range: tuple[float, float] = (-0.4, 0.0),
+                            axes: Any = None) -> Any:
+    """Sections of the reachable workspace: x-y planes at heights z and the x-z plane y = 0.
+
+    Returns
+    -------
+    ndarray of Axes
+    """
+    import matplotlib.pyplot as plt
+    from ..indices import section_grid
+    nz = len(z_values)
+    if axes is None:
+        _, axes = plt.subplots(1, nz + 1, figsize=(3.2 * (nz + 1), 3.4), layout="constrained")
+    mm = 1e3
+    for ax, z in zip(axes[:nz], z_values):
+        G = section_grid(z, half, n)
+        ok = model.within_limits(G)
+        ax.contourf(G[..., 0] * mm, G[..., 1] * mm, ok.astype(float), levels=[0.5, 1.5], colors=["tab:blue"],
+                    alpha=0.5)
+        ax.contour(G[..., 0] * mm, G[..., 1] * mm, ok.astype(float), levels=[0.5], colors="tab:blue")
+        ax.set_aspect("equal")
+        ax.set_title(f"z = {z * mm:.0f} mm", fontsize=9)
+        ax.set_xlabel("x (mm)")
+        ax.set_ylabel("y (mm)")
+    ax = axes[nz]
+    xs = np.linspace(-half, half, n)
+    zs = np.linspace(*xz_range, n)
+    X, Z = np.meshgrid(xs, zs, indexing="ij")
+    G = np.stack([X, 0 * X, Z], axis=-1)
+    ok = model.within_limits(G)
+    ax.contourf(X * mm, Z * mm, ok.astype(float), levels=[0.5, 1.5], colors=["tab:orange"], alpha=0.5)
+    ax.contour(X * mm, Z * mm, ok.astype(float), levels=[0.5], colors="tab:orange")
+    h = model.home()
+    ax.plot(h[0] * mm, h[2] * mm, "k+")
+    ax.set_aspect("equal")
+    ax.set_title("plane y = 0", fontsize=9)
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("z (mm)")
+    return axes
+
+
+def plot_eigen_maps(emap: Mapping[str, Any], axes: Any = None, units: str = "N/m",
+                    scale: Sequence[float] = (1e2, 1e8), levels: int = 15) -> Any:
+    """Maps of the minimum and maximum eigenvalue over a section (Fig. 7).
+
+    Parameters
+    ----------
+    emap : dict
+        As returned by :func:`stiffkit.indices.eigen_map`.
+    scale : (float, float)
+        Divisors of the min and max maps in the colour bars.
+    """
+    import matplotlib.pyplot as plt
+    if axes is None:
+        _, axes = plt.subplots(1, 2, figsize=(10, 4.2), layout="constrained")
+    mm = 1e3
+    for ax, key, s, name in zip(axes, ("min", "max"), scale, ("minimum", "maximum")):
+        V = emap[key] / s
+        if np.all(np.isnan(V)):
+            ax.set_title(f"{name}: no reachable pose")
+            continue
+        cs = ax.contourf(emap["X"] * mm, emap["Y"] * mm, V, levels=levels, cmap="viridis")
+        ax.contour(emap["X"] * mm, emap["Y"] * mm, V, levels=cs.levels, colors="k", linewidths=0.3)
+        ax.figure.colorbar(cs, ax=ax, label=f"{name} eigenvalue ($\\times${s:.0e})")
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (mm)")
+        ax.set_ylabel("y (mm)")
+        ax.set_title(f"{name} stiffness, z = {emap['z'] * mm:.0f} mm")
+    return axes
+
+
+def plot_sweeps(sweeps: Mapping[str, tuple[np.ndarray, np.ndarray]], design: Mapping[str, float],
+                axes: Any = None, labels: Mapping[str, str] | None = None, scale: Sequence[float] = (1e2, 1e8)) -> Any:
+    """Global minimum and maximum stiffness versus design parameters (Fig. 8).
+
+    Parameters
+    ----------
+    sweeps : dict
+        ``name -> (values, E)`` with E of shape (n, 2) from
+        :func:`stiffkit.indices.design_sweep`; angles in rad are drawn in deg.
+    design : dict
+        ``name -> value`` of the design point (Table 1), marked on each panel.
+    """
+    import matplotlib.pyplot as plt
+    names = list(sweeps)
+    if axes is None:
+        nc = 2 if len(names) > 2 else len(names)
+        nr = -(-len(names) // nc)
+        _, axes = plt.subplots(nr, nc, figsize=(5.2 * nc, 3.4 * nr), layout="constrained", squeeze=False)
+        axes = axes.ravel()
+    labels = dict(labels or {})
+    for ax, name in zip(axes, names):
+        vals, E = sweeps[name]
+        angle = name in ("alpha", "theta")
+        x = np.degrees(vals) if angle else np.asarray(vals) * 1e3
+        xd = np.degrees(design[name]) if angle else design[name] * 1e3
+        l1, = ax.plot(x, E[:, 0] / scale[0], "-", color="tab:blue", label="global min")
+        ax.set_ylabel(f"min eigenvalue ($\\times${scale[0]:.0e})", color="tab:blue")
+        ax2 = ax.twinx()
+        l2, = ax2.plot(x, E[:, 1] / scale[1], "--", color="tab:red", label="global max")
+        ax2.set_ylabel(f"max eigenvalue ($\\times${scale[1]:.0e})", color="tab:red")
+        j = int(np.argmin(np.abs(x - xd)))
+        ax.plot(x[j], E[j, 0] / scale[0], "o", color="tab:blue", mfc="w", ms=7)
+        ax2.plot(x[j], E[j, 1] / scale[1], "s", color="tab:red", mfc="w", ms=7)
+        ax.axvline(xd, color="0.6", lw=0.8, ls=":")
+        ax.set_xlabel(labels.get(name, f"{name} ({'deg' if angle else 'mm'})"))
+        ax.legend([l1, l2], ["global min", "global max"], fontsize=7, loc="best")
+    return axes
+
+
+def plot_trajectory(traj: np.ndarray, model: Any, ax: Any = None, n: int = 161) -> Any:
+    """A trajectory in the plane x = 0 over the reachable section of that plane (Fig. 5)."""
+    import matplotlib.pyplot as plt
+    if ax is None:
+        _, ax = plt.subplots(figsize=(4.5, 4), layout="constrained")
+    mm = 1e3
+    ys = np.linspace(-0.15, 0.15, n)
+    zs = np.linspace(-0.4, 0.0, n)
+    Y, Z = np.meshgrid(ys, zs, indexing="ij")
+    ok = model.within_limits(np.stack([0 * Y, Y, Z], axis=-1))
+    ax.contourf(Y * mm, Z * mm, ok.astype(float), levels=[0.5, 1.5], colors=["0.85"])
+    ax.plot(traj[:, 1] * mm, traj[:, 2] * mm, "-", color="tab:purple", lw=2, label="trajectory")
+    ax.plot(traj[0, 1] * mm, traj[0, 2] * mm, "o", color="tab:purple", label="start")
+    h = model.home()
+    ax.plot(h[1] * mm, h[2] * mm, "k+", label="home")
+    ax.set_aspect("equal")
+    ax.set_xlabel("y (mm)")
+    ax.set_ylabel("z (mm)")
+    ax.set_title("trajectory in the plane x = 0 (grey: reachable)")
+    ax.legend(fontsize=7)
+    return ax
+
+
+def plot_displacements(t: np.ndarray, dX: np.ndarray, axes: Any = None) -> Any:
+    """Compliant translations (mm) and rotations (mrad) along a trajectory (Fig. 6)."""
+    import matplotlib.pyplot as plt
+    if axes is None:
+        _, axes = plt.subplots(1, 2, figsize=(10, 3.6), layout="constrained")
+    for j, name in enumerate(("x", "y", "z")):
+        axes[0].plot(t, dX[:, j] * 1e3, label=f"$\\Delta {name}$")
+        axes[1].plot(t, dX[:, 3 + j] * 1e3, label=f"$\\Delta\\theta_{name}$")
+    axes[0].set_ylabel("translation (mm)")
+    axes[1].set_ylabel("rotation (mrad)")
+    for ax in axes:
+        ax.set_xlabel("trajectory parameter t")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[0].set_title("(a) compliant translations")
+    axes[1].set_title("(b) compliant rotations")
+    return axes
