@@ -42,15 +42,17 @@ def case_with_section(case: str, height: float | None = None, width: float | Non
 
 
 def percent_difference(a: Any, b: Any, floor: float = 1e-9) -> np.ndarray:
-    """Entry-wise ``100 (a - b) / |b|``; NaN where ``b`` is (printed as) zero.
+    """Entry-wise ``100 (a - b) / b`` = ``100 (a / b - 1)`` in %; NaN where ``b`` is (printed as) zero.
 
-    ``floor`` (relative to ``max|b|``) decides what counts as zero.
+    Positive when ``a`` is larger in magnitude than ``b`` (same sign), whatever
+    the sign of the entry.  ``floor`` (relative to ``max|b|``) decides what
+    counts as zero.
     """
     a = np.asarray(a, float)
     b = np.asarray(b, float)
     out = np.full(b.shape, np.nan)
     nz = np.abs(b) > floor * np.abs(b).max()
-    out[nz] = 100 * (a[nz] - b[nz]) / np.abs(b[nz])
+    out[nz] = 100 * (a[nz] - b[nz]) / b[nz]
     return out
 
 
