@@ -11,7 +11,11 @@ Three variants of "K" are offered, because the paper's matrix mixes units:
 - ``"K"``: K = J^T chi J as in eq. (21), rows and columns in N/m, N/rad,
   N m/rad (what eq. (22) prints and what Figs. 7-8 use);
 - ``"homogenized"``: with the homogenised J_a W of eq. (9);
-- ``"translational"``: the 3x3 translational block K[:3, :3] (N/m only).
+- ``"translational"``: the 3x3 translational block K[:3, :3] (N/m only):
+  the stiffness felt when the platform's rotations are held at zero;
+- ``"force"``: the inverse of the translational block of the compliance
+  K^-1 (N/m only), i.e. the Schur complement K_tt - K_tr K_rr^-1 K_rt: the
+  stiffness felt under a pure force, with the rotations left free.
 
     >>> from stiffkit.puu import PUU3
     >>> from stiffkit.indices import global_extremes
@@ -44,7 +48,7 @@ __all__ = [
     "plane_trajectory",
 ]
 
-VARIANTS = ("K", "homogenized", "translational")
+VARIANTS = ("K", "homogenized", "translational", "force")
 
 #: Ranges of Fig. 8 (rad for angles, m for lengths).
 SWEEP_RANGES = {
@@ -69,17 +73,23 @@ def extremes(model: PUU3, P: Any, variant: str = "K") -> np.ndarray:
     model : PUU3
     P : array_like, shape (..., 3)
         Poses (m).
-    variant : {"K", "homogenized", "translational"}
+    variant : {"K", "homogenized", "translational", "force"}
         Which matrix (see the module docstring).
     """
     _check_variant(variant)
-    if variant == "translational":
+    if variant in ("translational", "force"):
         P = np.asarray(P, dtype=float)
         K = model.stiffness(P) if P.ndim > 1 else model.stiffness(P[None])
         out = np.full(K.shape[:-2] + (2,), np.nan)
-        good = np.isfinite(K[..., 0, 0])
+        good = np.isfinite(K).all(axis=(-1, -2))
         if np.any(good):
-            w = np.linalg.eigvalsh(K[good][:, :3, :3])
+            Kg = K[good]
+            if variant == "translational":
+                B = Kg[:, :3, :3]
+            else:
+                B = Kg[:, :3, :3] - Kg[:, :3, 3:] @ np.linalg.solve(Kg[:, 3:, 3:], Kg[:, 3:, :3])
+                B = 0.5 * (B + np.swapaxes(B, -1, -2))
+            w = np.linalg.eigvalsh(B)
             out[good] = w[:, [0, -1]]
         return out if P.ndim > 1 else out[0]
     return model.eigen_extremes(P, homogenize=(variant == "homogenized"))

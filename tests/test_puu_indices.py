@@ -29,6 +29,8 @@ def test_extremes_variants():
     np.testing.assert_allclose(ix.extremes(M, P, "translational"),
                                np.linalg.eigvalsh(K[:, :3, :3])[:, [0, -1]], rtol=1e-12)
     np.testing.assert_allclose(ix.extremes(M, P, "K"), np.linalg.eigvalsh(K)[:, [0, -1]], rtol=1e-9)
+    C = np.linalg.inv(K)[:, :3, :3]
+    np.testing.assert_allclose(ix.extremes(M, P, "force"), 1 / np.linalg.eigvalsh(C)[:, [-1, 0]], rtol=1e-8)
     with pytest.raises(InvalidParameterError, match="^variant = "):
         ix.extremes(M, P, "full")
 
