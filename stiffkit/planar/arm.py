@@ -91,10 +91,11 @@ class Arm:
             pts = self.points
         self.lengths = []
         self._cs = []
+        sym = self.symbolic
         for j in range(m - 1):
             (x0, y0), (x1, y1) = pts[j], pts[j + 1]
             dx, dy = x1 - x0, y1 - y0
-            if is_symbolic(dx) or is_symbolic(dy):
+            if sym:
                 dx, dy = sp.sympify(dx), sp.sympify(dy)
                 if dx == 0 and dy == 0:
                     raise InvalidParameterError(f"points[{j + 1}]", points[j + 1],
@@ -105,6 +106,7 @@ class Arm:
                     raise InvalidParameterError(f"links[{j}] length", L, "must be > 0")
                 c, s = sp.cancel(dx / L), sp.cancel(dy / L)
             else:
+                dx, dy = float(dx), float(dy)
                 L = float(np.hypot(dx, dy))
                 scale = max(1.0, abs(x0), abs(y0), abs(x1), abs(y1))
                 if L <= 1e-12 * scale:
@@ -158,9 +160,10 @@ class Arm:
         c0, s0 = self._cs[j - 1]
         c1, s1 = self._cs[j]
         c, s = c0 * c1 + s0 * s1, c0 * s1 - s0 * c1
-        if isinstance(c, sp.Basic) or isinstance(s, sp.Basic):
-            c, s = sp.cancel(c), sp.cancel(s)
-        return rotation(c, s)
+        if self.symbolic:
+            c, s = sp.cancel(sp.sympify(c)), sp.cancel(sp.sympify(s))
+            return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+        return rotation(float(c), float(s))
 
     def element_compliance(self, j: int, i: int = 1, *, joint: bool = True) -> Any:
         """``C*_ij`` in ``Sigma_ij``, Nagai & Liu eq. (11) / (28).
@@ -194,7 +197,7 @@ class Arm:
     def transfer_matrix(self, j: int, point: Sequence[Any]) -> Any:
         """``G_ij`` of eq. (27) for the plate point ``point``."""
         c, s = self._cs[j]
-        return transfer_matrix(c, s, self.offset(j, point))
+        return transfer_matrix(c, s, self.offset(j, point), self.symbolic or None)
 
     def module_compliance(self, j: int, point: Sequence[Any], i: int = 1, *,
                           joint: bool = True) -> Any:
@@ -219,7 +222,7 @@ class Arm:
             passive = not is_infinite(k) and k == 0
             mods.append(self.module_compliance(j, point, joint=not passive))
             if passive:
-                dirs.append(load_direction(self.offset(j, point)))
+                dirs.append(load_direction(self.offset(j, point), self.symbolic or None))
         return assembly.arm_sum(mods), dirs
 
     def stiffness(self, point: Sequence[Any], name: str = "arm") -> Any:

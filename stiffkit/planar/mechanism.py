@@ -129,5 +129,49 @@ class Mechanism:
         K = self.stiffness()
         return assembly.invert(K, "stiffness of Mechanism")
 
+    def size(self) -> float:
+        """Largest distance from ``point`` to a joint, m (a length scale; numeric only)."""
+        P = np.array([float(v) for v in self.point])
+        return max(float(np.hypot(float(x) - P[0], float(y) - P[1]))
+                   for a in self.arms for x, y in a.points)
+
+    def translational_compliance(self) -> Any:
+        """2x2 compliance of the point ``P`` under pure forces ``(fx, fy)`` (no moment).
+
+        This is the translational block ``C[:2, :2]`` of :meth:`compliance`,
+        i.e. the inverse of the Schur complement
+        ``K_tt - K_t3 K_3t / K_33`` of the stiffness.  It also exists when the
+        plate turns freely about ``P`` (``K_33 = 0`` and ``K_t3 = 0``, as in
+        Fig. 5 with its passive joints at ``P``): then it is ``K_tt^-1``.
+
+        Raises
+        ------
+        SingularStiffnessError
+            If a pure force at ``P`` meets no stiffness in some direction.
+        """
+        K = self.stiffness()
+        if isinstance(K, sp.MatrixBase):
+            Ktt, Kt3, k33 = K[:2, :2], K[:2, 2], sp.cancel(K[2, 2])
+            if k33 == 0:
+                if any(sp.cancel(v) != 0 for v in Kt3):
+                    raise SingularStiffnessError("stiffness of Mechanism", K,
+                                                 "a pure force at the point meets no stiffness")
+                S = Ktt
+            else:
+                S = assembly.cancel_entries(Ktt - Kt3 * Kt3.T / k33)
+            return assembly.invert(S, "translational stiffness of Mechanism")
+        K = np.asarray(K, float)
+        scale = np.max(np.abs(K)) if K.size else 0.0
+        Ktt, Kt3, k33 = K[:2, :2], K[:2, 2], K[2, 2]
+        # K_33 has other units (N m/rad): compare it with scale * size**2
+        if abs(k33) <= 1e-12 * scale * self.size() ** 2:
+            if np.max(np.abs(Kt3)) > 1e-9 * scale:
+                raise SingularStiffnessError("stiffness of Mechanism", K,
+                                             "a pure force at the point meets no stiffness")
+            S = Ktt
+        else:
+            S = Ktt - np.outer(Kt3, Kt3) / k33
+        return assembly.invert(S, "translational stiffness of Mechanism")
+
     def __repr__(self) -> str:
         return f"Mechanism(arms={self.arms!r}, point={self.point!r})"

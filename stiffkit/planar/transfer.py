@@ -30,7 +30,7 @@ from ..checks import is_symbolic
 __all__ = ["transfer_matrix", "module_compliance", "load_direction"]
 
 
-def transfer_matrix(c: Any, s: Any, d: Any) -> Any:
+def transfer_matrix(c: Any, s: Any, d: Any, symbolic: bool | None = None) -> Any:
     """``G_ij`` of eq. (27).
 
     Parameters
@@ -39,21 +39,28 @@ def transfer_matrix(c: Any, s: Any, d: Any) -> Any:
         Cosine and sine of the angle of ``Sigma_ij`` in the base frame.
     d : (2,) sequence
         ``O_T - O_ij`` in base axes, m.
+    symbolic : bool, optional
+        Force a sympy (True) or float (False) result; default: sympy when an
+        input is symbolic.
 
     Returns
     -------
     (3, 3) ndarray or sympy.Matrix
     """
     dx, dy = d
-    if any(is_symbolic(v) for v in (c, s, dx, dy)):
+    if symbolic is None:
+        symbolic = any(is_symbolic(v) for v in (c, s, dx, dy))
+    if symbolic:
         return sp.Matrix([[c, -s, -dy], [s, c, dx], [0, 0, 1]])
     return np.array([[c, -s, -dy], [s, c, dx], [0.0, 0.0, 1.0]], dtype=float)
 
 
-def load_direction(d: Any) -> Any:
+def load_direction(d: Any, symbolic: bool | None = None) -> Any:
     """Unit-load direction ``u = (-d_y, d_x, 1)`` of a revolute joint at ``O_T - d``."""
     dx, dy = d
-    if is_symbolic(dx) or is_symbolic(dy):
+    if symbolic is None:
+        symbolic = is_symbolic(dx) or is_symbolic(dy)
+    if symbolic:
         return sp.Matrix([-dy, dx, 1])
     return np.array([-dy, dx, 1.0], dtype=float)
 
