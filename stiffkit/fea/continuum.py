@@ -225,6 +225,10 @@ class ContinuumResult:
     seconds : float
         Wall time of meshing, assembly and solve.
     params : dict
+        ``n_thick``, ``aspect``, ``nu``, ``rigid_halfsize`` (per arm end, m),
+        ``boundary_points`` (mesh vertex indices used for the boundary-point
+        rotation), ``rigid_dofs`` and ``clamped_dofs`` (dof indices of the
+        basis), ``point`` (P, m).
     """
 
     compliance: np.ndarray
