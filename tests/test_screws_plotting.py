@@ -44,8 +44,11 @@ def test_draw_screw_springs():
 def test_draw_centre_section():
     X, Y = np.meshgrid(np.linspace(0, 1, 3), np.linspace(0, 1, 4))
     off = np.zeros(X.shape + (2,))
-    ax = draw_centre_section(X, Y, off, colour=X, colour_label="x")
+    ax = draw_centre_section(X, Y, off, colour=X, colour_label="x", every=2)
     assert ax.get_xlabel() == "x (m)"
+    plt.close("all")
+    with pytest.raises(InvalidParameterError, match="every"):
+        draw_centre_section(X, Y, off, every=0)
     plt.close("all")
 
 

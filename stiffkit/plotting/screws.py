@@ -12,6 +12,7 @@ import numpy as np
 from matplotlib.lines import Line2D
 
 from ..checks import check_array, check_positive
+from ..errors import InvalidParameterError
 from ..screws import Eigenscrews, centre_of_stiffness, eigenscrews
 
 __all__ = ["helix", "draw_screw_springs", "draw_centre_section", "SPRING_COLOURS"]
@@ -151,6 +152,7 @@ def draw_screw_springs(screws: Eigenscrews | Any, origin: Any = (0.0, 0.0, 0.0),
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
+    ax.tick_params(labelsize=7)
     if legend:
         ax.legend(handles=handles, loc="upper left", fontsize=8, bbox_to_anchor=(1.05, 1.0),
                   frameon=False)
@@ -160,7 +162,7 @@ def draw_screw_springs(screws: Eigenscrews | Any, origin: Any = (0.0, 0.0, 0.0),
 
 
 def draw_centre_section(X: Any, Y: Any, offset: Any, ax=None, colour: Any = None,
-                        colour_label: str = "", scale: float | None = None,
+                        colour_label: str = "", scale: float | None = None, every: int = 1,
                         xlabel: str = "x (m)", ylabel: str = "y (m)", title: str | None = None):
     """Map of where the centre of stiffness sits over a section of the workspace.
 
@@ -178,6 +180,9 @@ def draw_centre_section(X: Any, Y: Any, offset: Any, ax=None, colour: Any = None
         Scalar for the background colour map.
     scale : float, optional
         Arrow scale (data units per m of offset); default 1 (true length).
+    every : int
+        Draw an arrow at every ``every``-th grid point in each direction
+        (the colour map uses all of them).
 
     Returns
     -------
@@ -192,6 +197,10 @@ def draw_centre_section(X: Any, Y: Any, offset: Any, ax=None, colour: Any = None
         pc = ax.pcolormesh(X, Y, np.asarray(colour, dtype=float), shading="auto", cmap="viridis")
         plt.colorbar(pc, ax=ax, label=colour_label)
     s = 1.0 if scale is None else check_positive("scale", scale)
+    if int(every) != every or every < 1:
+        raise InvalidParameterError("every", every, "must be a positive integer")
+    sub = (slice(None, None, int(every)), slice(None, None, int(every)))
+    X, Y, off = X[sub], Y[sub], off[sub]
     ax.quiver(X, Y, off[..., 0] * s, off[..., 1] * s, angles="xy", scale_units="xy", scale=1.0,
               color="w" if colour is not None else "k", width=0.004)
     ax.set_aspect("equal")

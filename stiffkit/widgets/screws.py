@@ -79,7 +79,8 @@ def screw_figure(machine: Any = None, dx: float = 0.0, dy: float = 0.0, dz: floa
     top.plot([0], [0], "+", color="0.3", ms=12, label="z-axis")
     n_axes = len(st["axes"])
     vertical = any(abs(a.direction[2]) > 1 - 1e-9 for a in st["axes"])
-    top.set_title(f"centre - P = ({1e3 * c[0]:+.2f}, {1e3 * c[1]:+.2f}, {1e3 * c[2]:+.2f}) mm\n"
+    cm = np.round(1e3 * c, 2) + 0.0
+    top.set_title(f"centre - P = ({cm[0]:+.2f}, {cm[1]:+.2f}, {cm[2]:+.2f}) mm\n"
                   f"compliant-axis directions found: {n_axes}"
                   + (" (incl. vertical)" if vertical else ""), fontsize=10)
     lim = 0.12 + HALF_RANGE
