@@ -153,3 +153,19 @@ def test_link_rectangles_names_and_sizes():
     assert [r.at_base for r in rects] == [True, False, True, False]
     np.testing.assert_allclose(point, [0.1, 0.12])
     assert len(ends) == 2
+
+
+def test_top_plate_and_collinear_links_slender_limit():
+    # slender links (h/L = 0.02): the continuum approaches the procedure
+    h = 0.002
+    b = Beam.rectangular(E, h, 0.01)
+    plate = Mechanism([Arm([(0, 0), (0, 0.1)], [math.inf] * 2, [b]),
+                       Arm([(0.1, 0), (0.1, 0.1)], [math.inf] * 2, [b])], point=(0.05, 0.1))
+    chain = Mechanism([Arm([(0, 0), (0.05, 0), (0.1, 0), (0.1, 0.05)], [math.inf] * 4, [b, b, b])])
+    for m in (plate, chain):
+        Cp = m.compliance()
+        C = solve_continuum(m, n_thick=4).compliance
+        scale = np.abs(Cp).max()
+        nz = np.abs(Cp) > 1e-9 * scale
+        assert np.all(np.abs(C / np.where(nz, Cp, 1) - 1)[nz] < 0.006)
+        assert np.all(np.abs(C[~nz]) < 1e-9 * scale)
