@@ -41,14 +41,14 @@ import numpy as np
 import sympy as sp
 
 from ..checks import check_positive
-from ..errors import InvalidParameterError
+from ..errors import InvalidParameterError, UnreachableError
 from ..planar import Arm, Beam, Mechanism
 
 __all__ = [
     "E", "L11", "L12", "L21", "L22", "TABLE_I", "CASES", "PRINTED", "PRINTED_NOTES",
     "PRINTED_EQUATIONS", "SYMBOLS", "section", "l_arm", "fig5_mechanism", "case_iv_mechanism",
     "case_v_mechanism", "case_mechanism", "section_fit", "right_angle_structures",
-    "matrix_scale_error",
+    "matrix_scale_error", "fig5_mechanism_at", "comparison", "comparison_markdown",
 ]
 
 #: Young's modulus of every link (Table I), Pa.
@@ -376,3 +376,89 @@ def right_angle_structures(printed: Any, beam: Beam | None = None,
                     if err <= tol:
                         out.append((f1, s1, f2, s2, err))
     return out
+
+
+# --------------------------------------------------------------------------- other poses
+def _two_link_ik(base, target, L1, L2, name):
+    dx, dy = target[0] - base[0], target[1] - base[1]
+    r2 = dx * dx + dy * dy
+    c2 = (r2 - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if not -1.0 <= c2 <= 1.0:
+        raise UnreachableError(name, tuple(target), f"is out of reach of an arm of links {L1}, {L2} m")
+    q2 = math.acos(c2)                      # elbow as in Fig. 5 (+90 deg at the nominal pose)
+    q1 = math.atan2(dy, dx) - math.atan2(L2 * math.sin(q2), L1 + L2 * math.cos(q2))
+    return (base[0] + L1 * math.cos(q1), base[1] + L1 * math.sin(q1))
+
+
+def fig5_mechanism_at(P: Sequence[float], links: Beam | None | Sequence[Beam | None] = None,
+                      joints: Sequence[Any] | None = None,
+                      lengths: Sequence[float] = (L11, L12, L21, L22)) -> Mechanism:
+    """The Fig. 5 mechanism moved so that its plate point is at ``P`` (numeric).
+
+    The bases stay where they are at the pose of Fig. 5 (``O11 = (0, 0)``,
+    ``O21 = (L11 + L22, L12 - L21)``); each arm takes the elbow-up solution of
+    Fig. 5 (relative angle +90 degrees at the nominal pose).
+
+    Raises
+    ------
+    UnreachableError
+        If ``P`` is out of reach of an arm.
+    """
+    joints, links = _joints_and_links(joints, links)
+    l11, l12, l21, l22 = (float(v) for v in lengths)
+    P = (float(P[0]), float(P[1]))
+    B1, B2 = (0.0, 0.0), (l11 + l22, l12 - l21)
+    E1 = _two_link_ik(B1, P, l11, l12, "P")
+    E2 = _two_link_ik(B2, P, l21, l22, "P")
+    arm1 = Arm([B1, E1, P], joints[:3], links[:2])
+    arm2 = Arm([B2, E2, P], joints[3:], links[2:])
+    return Mechanism([arm1, arm2], P)
+
+
+# --------------------------------------------------------------------------- comparison
+def comparison(case: str) -> dict[str, Any]:
+    """Computed compliance of a case beside the printed matrices, with errors.
+
+    Returns
+    -------
+    dict
+        ``table``, ``computed`` (3x3, m/N...), ``printed`` (dict of the printed
+        matrices), ``scale_error`` and ``entry_error`` (dicts of 3x3 arrays:
+        ``|C - printed| / max|printed|`` and ``|C - printed| / |printed|``, NaN
+        where the printed entry is 0).
+    """
+    table = TABLE_OF_CASE[case]
+    C = case_mechanism(case).compliance()
+    printed = PRINTED[table]
+    scale_err, entry_err = {}, {}
+    for k, M in printed.items():
+        scale_err[k] = matrix_scale_error(C, M)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            e = np.abs(C - M) / np.abs(M)
+        e[M == 0] = np.nan
+        entry_err[k] = e
+    return dict(table=table, computed=C, printed=printed, scale_error=scale_err, entry_error=entry_err)
+
+
+def comparison_markdown(case: str, unit: float | None = None) -> str:
+    """A markdown table: entry, computed, printed proposed, printed FEA, errors (in %)."""
+    r = comparison(case)
+    if unit is None:
+        unit = 1e-7 if case in ("I", "IV", "V") else 1e-6
+    exp = int(round(math.log10(unit)))
+    names = ("x", "y", "θ")
+    cols = [k for k in ("proposed", "fea") if k in r["printed"]]
+    head = f"| entry | computed (×10^{exp}) | " + " | ".join(
+        f"printed {k} | Δ/scale {k} | Δ/entry {k}" for k in cols) + " |"
+    sep = "|" + "---|" * (2 + 3 * len(cols))
+    lines = [head, sep]
+    for i in range(3):
+        for j in range(3):
+            row = [f"C_{names[i]}{names[j]}", f"{r['computed'][i, j] / unit:.5g}"]
+            for k in cols:
+                pe = r["printed"][k][i, j] / unit
+                ee = r["entry_error"][k][i, j]
+                row += [f"{pe:.5g}", f"{100 * r['scale_error'][k][i, j]:.3f} %",
+                        "—" if np.isnan(ee) else f"{100 * ee:.2f} %"]
+            lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines)
