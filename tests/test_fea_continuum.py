@@ -169,3 +169,20 @@ def test_top_plate_and_collinear_links_slender_limit():
         nz = np.abs(Cp) > 1e-9 * scale
         assert np.all(np.abs(C / np.where(nz, Cp, 1) - 1)[nz] < 0.006)
         assert np.all(np.abs(C[~nz]) < 1e-9 * scale)
+
+
+def test_symbolic_section_is_refused():
+    import sympy as sp
+
+    hs = sp.Symbol("h", positive=True)
+    m = Mechanism([Arm([(0, 0), (0.1, 0)], [math.inf] * 2, [Beam.rectangular(E, hs, 0.01)])])
+    with pytest.raises(InvalidParameterError, match=r"arms\[0\]\.links\[0\]\.height.*numeric"):
+        solve_continuum(m)
+
+
+def test_arm_without_links_is_refused():
+    b = Beam.rectangular(E, 0.01, 0.01)
+    m = Mechanism([Arm([(0.1, 0)], [math.inf], []), Arm([(0, 0), (0.1, 0)], [math.inf] * 2, [b])],
+                  point=(0.1, 0))
+    with pytest.raises(InvalidParameterError, match=r"arms\[0\]\.links.*without links"):
+        solve_continuum(m)

@@ -112,6 +112,15 @@ def _is_rigid_joint(k: Any) -> bool:
         return False
 
 
+def _numeric(name: str, value: Any) -> float:
+    x = check_positive(name, value)
+    try:
+        return float(x)
+    except TypeError:
+        raise InvalidParameterError(name, value, "must be a number: the continuum model "
+                                    "is numeric") from None
+
+
 def link_rectangles(mechanism: Any, *, weld_joints: bool = False
                     ) -> tuple[list[LinkRect], np.ndarray, list[np.ndarray]]:
     """The links of a planar ``Mechanism`` as rectangles of material.
@@ -143,7 +152,14 @@ def link_rectangles(mechanism: Any, *, weld_joints: bool = False
     ends: list[np.ndarray] = []
     arms = list(getattr(mechanism, "arms"))
     for i, arm in enumerate(arms):
-        pts = np.asarray(arm.points, dtype=float)
+        try:
+            pts = np.asarray(arm.points, dtype=float)
+        except (TypeError, ValueError):
+            raise InvalidParameterError(f"arms[{i}].points", arm.points,
+                                        "must be numbers: the continuum model is numeric") from None
+        if len(arm.links) == 0:
+            raise InvalidParameterError(f"arms[{i}].links", arm.links,
+                                        "an arm without links has no continuum model")
         for j, k in enumerate(arm.joints):
             if not weld_joints and not _is_rigid_joint(k):
                 raise InvalidParameterError(
@@ -163,9 +179,8 @@ def link_rectangles(mechanism: Any, *, weld_joints: bool = False
                 raise InvalidParameterError(
                     name, link, "the continuum model needs the rectangular section "
                     "(Beam.rectangular(E, height, width)); this link has no height/width")
-            h = float(check_positive(f"{name}.height", h))
-            b = float(check_positive(f"{name}.width", b))
-            E = float(check_positive(f"{name}.E", link.E))
+            h, b, E = (_numeric(f"{name}.{attr}", v)
+                       for attr, v in (("height", h), ("width", b), ("E", link.E)))
             a, c = pts[j], pts[j + 1]
             if np.linalg.norm(c - a) == 0:
                 raise InvalidParameterError(name, (tuple(a), tuple(c)), "has zero length")
