@@ -345,11 +345,12 @@ def transfer(K: Any, q: Any) -> np.ndarray:
 def centre_of_stiffness(K: Any) -> np.ndarray:
     """The centre of stiffness, relative to the reference point.
 
-    Definition (Loncaric 1987, normal form of a stiffness matrix; the centre
-    of stiffness of Lipkin & Patterson 1992): the unique point about which
-    the coupling block ``K12 = df/dtheta`` of ``K`` is **symmetric**.  There
-    a rotation of the axes diagonalises the coupling block, the normal form
-    that "maximally decouples" rotations and translations (Li & Xu §1.2).
+    Definition (after Loncaric 1987, "Normal forms of stiffness and
+    compliance matrices", the normal form Li & Xu §1.2 invoke): the unique
+    point about which the coupling block ``K12 = df/dtheta`` of ``K`` is
+    **symmetric**.  There a rotation of the axes diagonalises the coupling
+    block, the normal form that "maximally decouples" rotations and
+    translations.
     Transferring by ``q`` changes the skew part of ``K12`` by
     ``[(tr(K11) I - K11) q]``, so
 
