@@ -345,3 +345,13 @@ def test_results_are_read_only():
         es.pitch[0] = 1.0
     with pytest.raises(AttributeError):
         es.pitch = np.zeros(6)
+
+
+def test_mirror_symmetric_stiffness_has_opposite_pairs():
+    """M Delta M = -Delta for the reflection y -> -y: eigenstiffnesses come in +- pairs."""
+    M = np.diag([1.0, -1, 1, -1, 1, -1])
+    np.testing.assert_array_equal(M @ DELTA @ M, -DELTA)
+    for K in random_stiffnesses()[:5]:
+        Ks = 0.5 * (K + M @ K @ M)
+        lam = np.sort(eigenscrews(Ks).eigenstiffness)
+        np.testing.assert_allclose(lam, -lam[::-1], rtol=1e-9)
