@@ -105,7 +105,7 @@ def test_shape_and_value_errors():
         parallel_sum([[["a", 1], [1, 1]]])
 
 
-@settings(max_examples=50, derandomize=True, deadline=None)
+@settings(max_examples=50, derandomize=True, deadline=None, database=None)
 @given(st.integers(0, 10_000), st.integers(1, 3))
 def test_passive_limit_basis_invariance(seed, p):
     """The limit does not depend on the scaling of the passive directions."""

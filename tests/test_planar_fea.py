@@ -16,6 +16,26 @@ pytest.importorskip("Pynite")
 TOL = 1e-9  # max entry error / max entry (scaled_error)
 
 
+def unit_consistent_error(K_fe, K, mech):
+    """Error of a stiffness in consistent units, relative to its largest entry.
+
+    Entries are made N/m by ``D K D`` with ``D = diag(1, 1, 1/s)``, ``s`` the
+    mechanism size (m).  When the engine's stiffness is zero (every arm free:
+    below ``1e-9 max(E A / L)``, while a non-zero stiffness of these mechanisms
+    is at least ~1e3 N/m) the reference is ``max(E A / L)`` instead, so the
+    frame model's round-off (~1e-15 of it) is what is measured.
+    """
+    s = mech.size()
+    D = np.diag([1.0, 1.0, 1.0 / s])
+    A, B = D @ K_fe @ D, D @ K @ D
+    axial = max(float(b.E * b.A / L) for a in mech.arms for b, L in zip(a.links, a.lengths)
+                if b is not None)
+    ref = np.max(np.abs(B))
+    if ref < 1e-9 * axial:
+        ref = axial
+    return float(np.max(np.abs(A - B)) / ref)
+
+
 @pytest.mark.parametrize("case", nl.CASES)
 def test_paper_cases_match_frame_model(case):
     m = nl.case_mechanism(case)
@@ -83,11 +103,11 @@ def _well_posed(mech):
     return True
 
 
-@settings(max_examples=50, derandomize=True, deadline=None,
+@settings(max_examples=50, derandomize=True, deadline=None, database=None,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(mechanisms())
 def test_engine_equals_frame_model(mech):
     assume(_well_posed(mech))
     K = mech.stiffness()
     K_fe = FrameModel(mech).stiffness()
-    assert scaled_error(K_fe, K) < TOL
+    assert unit_consistent_error(K_fe, K, mech) < TOL

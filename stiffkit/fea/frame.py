@@ -36,6 +36,7 @@ What is modelled, and how exactly
   the plate's three degrees of freedom (internal zero-energy modes, e.g. a
   four-bar made of passive joints, are removed by a pseudo-inverse); the
   compliance is found by three unit loads at ``P`` (``K_q q = B^T e_k``).
+  The condensation runs in extended precision (see :meth:`FrameModel.stiffness`).
 
 Tolerance: the engine and this model agree to about 1e-12 relative
 (:func:`scaled_error`); the tests require 1e-9.
@@ -94,7 +95,7 @@ class FrameModel:
             raise InvalidParameterError("mechanism", mechanism,
                                         "must be numeric for the finite-element model")
         self.mechanism = mechanism
-        P = np.array([float(v) for v in mechanism.point])
+        P = np.round(np.array([float(v) for v in mechanism.point]), 14)
         self.P = P
         model = FEModel3D()
         model.add_material("steel", 1.0, _G, 0.3, 1.0)  # E set per section below
@@ -125,7 +126,9 @@ class FrameModel:
             cons.append({(a, 1): 1.0, (b, 1): -1.0})
 
         for i, arm in enumerate(mechanism.arms):
-            pts = [np.array([float(x), float(y)]) for x, y in arm.points]
+            # coordinates rounded to 1e-14 m: PyNite's member-axis rule divides by
+            # zero for a member whose ends differ in y by a denormal number
+            pts = [np.round(np.array([float(x), float(y)]), 14) for x, y in arm.points]
             m = len(pts)
             z = float(i)  # one band of levels per arm: no node of one arm lies on
             #               another arm's member (PyNite splits members at such nodes)
@@ -214,16 +217,32 @@ class FrameModel:
 
     # ---------------------------------------------------------------- results
     def stiffness(self) -> np.ndarray:
-        """3x3 plate stiffness at ``P`` (base axes, (x, y, theta)), by static condensation."""
+        """3x3 plate stiffness at ``P`` (base axes, (x, y, theta)), by static condensation.
+
+        The internal degrees of freedom are eliminated by symmetric Gaussian
+        elimination in extended precision (``numpy.longdouble``): the
+        condensation subtracts nearly equal large numbers when a soft
+        mechanism-like arm sits between stiff links, and double precision
+        then loses up to eight digits.  Internal zero-energy modes (pivots
+        below 1e-14 of the largest diagonal) are skipped.
+        """
         B, Kq = self.B, self.Kq
         V = np.linalg.pinv(B)                      # B V = I
         W = scipy.linalg.null_space(B)             # internal motions (plate fixed)
-        Kvv = V.T @ Kq @ V
-        if W.shape[1] == 0:
-            return 0.5 * (Kvv + Kvv.T)
-        Kww = W.T @ Kq @ W
-        Kwv = W.T @ Kq @ V
-        Kp = Kvv - Kwv.T @ np.linalg.pinv(Kww, rcond=1e-12, hermitian=True) @ Kwv
+        Q = np.hstack([W, V]).astype(np.longdouble)
+        M = Q.T @ Kq.astype(np.longdouble) @ Q
+        nw = W.shape[1]
+        tol = np.longdouble(1e-14) * np.max(np.abs(np.diag(M)))
+        todo = list(range(nw))
+        while todo:
+            p = max(todo, key=lambda r: M[r, r])
+            todo.remove(p)
+            piv = M[p, p]
+            if piv > tol:
+                M -= np.outer(M[:, p], M[p, :]) / piv
+            M[p, :] = 0
+            M[:, p] = 0
+        Kp = np.array(M[nw:, nw:], dtype=float)
         return 0.5 * (Kp + Kp.T)
 
     def compliance(self) -> np.ndarray:

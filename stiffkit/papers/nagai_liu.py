@@ -49,6 +49,7 @@ __all__ = [
     "PRINTED_EQUATIONS", "SYMBOLS", "section", "l_arm", "fig5_mechanism", "case_iv_mechanism",
     "case_v_mechanism", "case_mechanism", "section_fit", "right_angle_structures",
     "matrix_scale_error", "fig5_mechanism_at", "comparison", "comparison_markdown",
+    "LINK_SYMBOLS", "symbolic_links", "symbolic_joints", "symbolic_lengths", "to_paper_symbols",
 ]
 
 #: Young's modulus of every link (Table I), Pa.
@@ -166,6 +167,47 @@ def _printed_equations() -> dict[str, sp.Matrix]:
 
 #: Printed equations (28), (29), (31)-(35) as sympy matrices, in the paper's symbols.
 PRINTED_EQUATIONS: dict[str, sp.Matrix] = _printed_equations()
+
+#: Section symbols ``(E_ij, A_ij, I_ij)`` of links 11, 12, 21, 22.
+LINK_SYMBOLS: dict[str, tuple[sp.Symbol, sp.Symbol, sp.Symbol]] = {
+    n: sp.symbols(f"E_{n} A_{n} I_{n}", positive=True) for n in ("11", "12", "21", "22")}
+
+
+def symbolic_links() -> list[Beam]:
+    """Symbolic sections ``Beam(E_ij, A_ij, I_ij)`` of links 11, 12, 21, 22."""
+    return [Beam(*LINK_SYMBOLS[n]) for n in ("11", "12", "21", "22")]
+
+
+def symbolic_joints() -> list[sp.Symbol]:
+    """``[K_J11, K_J12, K_J13, K_J21, K_J22, K_J23]``."""
+    return [SYMBOLS[f"K_J{a}"] for a in ("11", "12", "13", "21", "22", "23")]
+
+
+def symbolic_lengths() -> list[sp.Symbol]:
+    """``[L11, L12, L21, L22]``."""
+    return [SYMBOLS[k] for k in ("L11", "L12", "L21", "L22")]
+
+
+def _paper_map() -> dict:
+    sub = {}
+    for n, (E_, A, I) in LINK_SYMBOLS.items():
+        Ln = SYMBOLS["L" + n]
+        sub.update({Ln / (E_ * A): sp.Symbol(f"C_L{n}a", positive=True),
+                    Ln**3 / (3 * E_ * I): sp.Symbol(f"C_L{n}b", positive=True),
+                    Ln**2 / (2 * E_ * I): sp.Symbol(f"C_L{n}c", positive=True),
+                    Ln / (E_ * I): sp.Symbol(f"C_L{n}d", positive=True)})
+    for a in ("11", "12", "13", "21", "22", "23"):
+        sub[1 / SYMBOLS[f"K_J{a}"]] = sp.Symbol(f"C_J{a}", positive=True)
+    return sub
+
+
+def to_paper_symbols(M: Any) -> sp.Matrix:
+    """Rewrite a result in the paper's names: ``L/(E A) -> C_La``, ..., ``1/K_Jij -> C_Jij``.
+
+    For display only (entries are expanded, then the four link compliances and
+    the joint compliances are substituted).
+    """
+    return sp.Matrix(M).applyfunc(sp.expand).subs(_paper_map())
 
 
 # --------------------------------------------------------------------------- machines

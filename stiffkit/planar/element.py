@@ -198,6 +198,6 @@ def element_compliance(joint: Any, link: Any, R: Any) -> Any:
     """
     if any(isinstance(M, sp.MatrixBase) for M in (joint, link, R)):
         J, CL, Rm = sp.Matrix(joint), sp.Matrix(link), sp.Matrix(R)
-        return (J + Rm.T * CL * Rm).applyfunc(sp.cancel)
+        return (J + Rm.T * CL * Rm).applyfunc(sp.expand)
     J, CL, Rm = (np.asarray(M, dtype=float) for M in (joint, link, R))
     return J + Rm.T @ CL @ Rm
