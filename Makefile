@@ -1,0 +1,62 @@
+# stiffkit: the two commands of the README are `make book` and `make test`.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+PY     := $(BIN)/python
+STAMP  := $(VENV)/.installed
+ASSETS := web-assets/.versions
+NODE_CHECK := tools/browser/node_modules/playwright-core/package.json
+JB_FLAGS := -W -n --keep-going --builder html
+NBVAL  := --nbval-lax --nbval-current-env --nbval-sanitize-with .nbval-sanitize.cfg
+
+.PHONY: venv assets browser-deps book test unit nbval browser-check benchmarks clean
+
+venv: $(STAMP)
+
+$(STAMP): requirements.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --disable-pip-version-check -r requirements.txt
+	$(BIN)/pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	$(PY) -m ipykernel install --sys-prefix --name python3 >/dev/null
+	touch $@
+
+assets: $(ASSETS)
+
+$(ASSETS): tools/fetch_web_assets.sh
+	tools/fetch_web_assets.sh
+
+# headless Chromium from Debian, driven by playwright-core (never its own browser download)
+browser-deps: $(NODE_CHECK)
+	@command -v chromium >/dev/null || { \
+	  echo "installing Debian's chromium"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; }
+
+$(NODE_CHECK): tools/browser/package.json tools/browser/package-lock.json
+	cd tools/browser && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --silent
+	touch $@
+
+book: venv assets
+	rm -rf _build/html _build/jupyter_execute _build/.doctrees
+	$(BIN)/jupyter-book build . $(JB_FLAGS)
+	@echo "The book: $(CURDIR)/_build/html/index.html"
+
+unit: venv
+	$(PY) -m pytest tests --doctest-modules stiffkit -q
+
+nbval: venv
+	$(PY) -m pytest $(NBVAL) notebooks -q
+
+browser-check: browser-deps
+	node tools/browser/check.mjs _build/html _build/screenshots
+
+test: venv assets browser-deps
+	$(MAKE) unit
+	$(MAKE) nbval
+	$(MAKE) book
+	$(MAKE) browser-check
+
+benchmarks: venv
+	for b in benchmarks/*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+
+clean:
+	rm -rf _build

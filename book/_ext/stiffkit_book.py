@@ -1,0 +1,23 @@
+"""Small Sphinx fixes for the stiffkit book.
+
+- Drop duplicated inline scripts: with Jupyter Book 1.0.4 some extensions
+  register their inline configuration twice, and a second ``const``
+  declaration is a script error in the browser.
+"""
+
+
+def _dedupe_scripts(app, pagename, templatename, context, doctree):
+    seen, unique = set(), []
+    for script in context.get("script_files", []):
+        # the same inline script is registered once with filename None, once with ""
+        key = (getattr(script, "filename", None) or "", getattr(script, "attributes", {}).get("body"))
+        if key in seen:
+            continue
+        seen.add(key)
+        unique.append(script)
+    context["script_files"][:] = unique  # in place: other handlers hold this list
+
+
+def setup(app):
+    app.connect("html-page-context", _dedupe_scripts, priority=999)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
