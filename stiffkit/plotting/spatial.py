@@ -15,8 +15,10 @@ _JOINT_STYLE = {"passive": dict(color="tab:red", marker="o"),
 
 
 def draw_mechanism_3d(mechanism: Any, ax: Any = None, axis_length: float = 0.05,
-                      title: str | None = None) -> Any:
+                      title: str | None = None, view: tuple[float, float] = (22.0, -35.0)) -> Any:
     """Beams as lines, joints as markers (red passive, green spring, grey rigid) with their axes.
+
+    The rigid top plate is drawn as the grey polygon through the arms' last points.
 
     Parameters
     ----------
@@ -25,6 +27,8 @@ def draw_mechanism_3d(mechanism: Any, ax: Any = None, axis_length: float = 0.05,
     ax : matplotlib 3-D Axes, optional
     axis_length : float
         Length of the drawn joint axes (m).
+    view : (elev, azim)
+        Camera angles in degrees.
 
     Returns
     -------
@@ -37,11 +41,15 @@ def draw_mechanism_3d(mechanism: Any, ax: Any = None, axis_length: float = 0.05,
     seen = set()
     for i, arm in enumerate(mechanism.arms):
         pts = np.array([np.asarray(p, float) for p in arm.points])
+        labelled = False
         for j, b in enumerate(arm.links):
             seg = pts[j:j + 2]
+            if np.allclose(seg[0], seg[1]):
+                continue
             ls = "-" if b is not None else ":"
             ax.plot(*seg.T, ls, color=colours[i % len(colours)], lw=2.5 if b is not None else 1.0,
-                    label=f"arm {i + 1}" if j == 0 else None)
+                    label=None if labelled else f"arm {i + 1}")
+            labelled = True
         for j, jt in enumerate(arm.joints):
             kind = "passive" if jt.passive else "rigid" if jt.rigid else "spring"
             st = _JOINT_STYLE[kind]
@@ -55,6 +63,10 @@ def draw_mechanism_3d(mechanism: Any, ax: Any = None, axis_length: float = 0.05,
                 ax.plot(*np.stack([p - a, p + a]).T, ls, color=st["color"], lw=1.2)
         ax.scatter(*pts[0], color="k", marker="x", s=40)
     T = np.asarray(mechanism.point, float)
+    ends = np.array([np.asarray(a.points[-1], float) for a in mechanism.arms])
+    if len(ends) > 2 and np.ptp(ends, axis=0).max() > 0:
+        from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+        ax.add_collection3d(Poly3DCollection([ends], facecolor="0.6", alpha=0.35, edgecolor="0.3"))
     ax.scatter(*T, color="k", marker="*", s=120, label="reference point $O_T$")
     allp = np.concatenate([np.array([np.asarray(p, float) for p in a.points]) for a in mechanism.arms])
     c = 0.5 * (allp.max(0) + allp.min(0))
@@ -62,9 +74,10 @@ def draw_mechanism_3d(mechanism: Any, ax: Any = None, axis_length: float = 0.05,
     ax.set(xlim=(c[0] - r, c[0] + r), ylim=(c[1] - r, c[1] + r), zlim=(c[2] - r, c[2] + r),
            xlabel="x (m)", ylabel="y (m)", zlabel="z (m)")
     ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=view[0], azim=view[1])
     if title:
         ax.set_title(title)
-    ax.legend(loc="upper left", fontsize=8)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.05, 1.0), fontsize=8)
     return ax
 
 
