@@ -364,3 +364,16 @@ def test_mechanism_errors():
     free = Arm([(0, 0, 0), (1, 0, 0)], [Joint("R", (0, 0, 1), 0), R], [b])
     with pytest.raises(SingularStiffnessError, match="stiffness of Mechanism"):
         Mechanism([free]).compliance()
+
+
+def test_symbolic_reference_point_with_numeric_arms():
+    z = sp.Symbol("z", real=True)
+    b = Beam.circular(E, G, 0.01)
+    arm = Arm([(0, 0, 0), (0.3, 0, 0)], [Joint("R", (0, 0, 1), INF), Joint("R", (0, 0, 1), 0)], [b])
+    mech = Mechanism([arm], point=(0.3, 0, z))
+    K = mech.stiffness()
+    assert isinstance(K, sp.MatrixBase)
+    Kn = Mechanism([arm], point=(0.3, 0, 0.1)).stiffness()
+    assert scaled_error(np.array(K.subs(z, 0.1).evalf(), dtype=float), Kn) < 1e-12
+    C_arm = mech.arm_compliance(0)            # passive joint as the symbol K_J12
+    assert sp.Symbol("K_J12", positive=True) in C_arm.free_symbols

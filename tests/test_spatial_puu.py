@@ -81,3 +81,28 @@ def test_sections():
 def test_out_of_reach():
     with pytest.raises(UnreachableError):
         spatial_stiffness(M, HOME + np.array([0.0, 0.0, 0.5]))
+
+
+def test_widget_state_and_figure():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from stiffkit.widgets.spatial import models_figure, models_panel, models_state
+    s = models_state(16.0, 0.3, n=3)
+    assert s["li_xu"].shape == (3, 3) and np.all(s["spatial"] <= s["li_xu"] * (1 + 1e-9))
+    fig = models_figure(16.0, 0.3, n=3)
+    assert len(fig.axes) >= 3
+    plt.close(fig)
+    panel = models_panel()
+    assert set(panel.kwargs) == {"diameter_mm", "length"}
+    plt.close("all")
+
+
+def test_drawing():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from stiffkit.plotting.spatial import draw_mechanism_3d
+    ax = draw_mechanism_3d(puu_mechanism(M, HOME))
+    assert ax.get_xlabel() == "x (m)"
+    plt.close("all")

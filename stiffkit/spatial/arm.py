@@ -291,9 +291,9 @@ class Arm:
         return out
 
     # ---------------------------------------------------------------- step 4
-    def compliance(self, point: Any, i: int = 1):
+    def compliance(self, point: Any, i: int = 1, *, sym: bool | None = None):
         """``^B C*_i``, eq. (20), passive joints as the symbols ``K_J{i}{j}``."""
-        return assembly.arm_sum([self.module_compliance(j, point, i) for j in range(self.m)])
+        return assembly.arm_sum([self.module_compliance(j, point, i, sym=sym) for j in range(self.m)])
 
     def finite_compliance(self, point: Any, *, sym: bool | None = None):
         """``(C0, [t_p])``: eq. (20) without the passive joints, and their unit twists at ``point``."""

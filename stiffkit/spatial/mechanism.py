@@ -73,7 +73,7 @@ class Mechanism:
     # ---------------------------------------------------------------- per step
     def element_compliance(self, arm: int, joint: int):
         """``C*_ij`` (eq. (10)) at ``O_ij``, base axes; passive joints as ``1/K_J{i}{j}``."""
-        return self._arm(arm).element_compliance(joint, arm + 1)
+        return self._arm(arm).element_compliance(joint, arm + 1, sym=self.symbolic or None)
 
     def module_compliance(self, arm: int, joint: int):
         """``^B C*_ij`` (eq. (19)) about ``point``."""
@@ -81,7 +81,7 @@ class Mechanism:
 
     def arm_compliance(self, arm: int):
         """``^B C*_i`` (eq. (20)), passive joints as symbols."""
-        return self._arm(arm).compliance(self.point, arm + 1)
+        return self._arm(arm).compliance(self.point, arm + 1, sym=self.symbolic or None)
 
     def arm_stiffness(self, arm: int):
         """``^B K_i``: the exact stiffness of one arm (passive limit taken)."""
