@@ -459,8 +459,17 @@ class PUU3:
 
         NaN where a pose is out of reach (or singular: k_i . h_i = 0).  The
         fast path (numba, when installed) computes IK, K and the two extreme
-        eigenvalues in one compiled loop (Householder tridiagonalisation and
-        implicit QL); it equals ``numpy.linalg.eigvalsh`` to ~1e-12 relative.
+        eigenvalues in one compiled loop.  It uses the structure
+        K = F^T F, F = chi^(1/2) J = [[G, H], [0, Q]] (three stiff actuation
+        rows, three soft constraint rows): lambda_min and lambda_max are the
+        fixed points of two exact 3x3 secular problems (Schur complements of
+        K - lambda), solved with closed-form 3x3 eigenvalues and an Aitken step,
+        each certified by its contraction; a pose that fails a certificate
+        falls back to Householder tridiagonalisation and implicit QL.  The
+        values are accurate to ~1e-14 relative (checked against 50-digit
+        arithmetic) and equal ``numpy.linalg.eigvalsh`` to within eigvalsh's
+        own error, ~eps * lambda_max (1e-10 relative for lambda_min at the
+        design point).
 
         Parameters
         ----------
@@ -607,24 +616,520 @@ def _sym_eig_minmax(K, d, e, v, pv):  # pragma: no cover - compiled
 
 def _extremes_body(P, prm, limits, out):  # pragma: no cover - compiled
     N = P.shape[0]
-    chunk = 512
+    chunk = 256
     nchunk = (N + chunk - 1) // chunk
     for ch in _prange(nchunk):
+        F = np.empty((6, 6))
         K = np.empty((6, 6))
+        G = np.empty((3, 3))
+        H = np.empty((3, 3))
+        Q = np.empty((3, 3))
+        Gi = np.empty((3, 3))
+        X = np.empty((3, 3))
+        Y = np.empty((3, 3))
+        w = np.empty(52)
         dd = np.empty(6)
         ee = np.empty(6)
-        row = np.empty(6)
         v = np.empty(6)
         pv = np.empty(6)
         for n in range(ch * chunk, min(N, (ch + 1) * chunk)):
-            ok = _assemble(P[n, 0], P[n, 1], P[n, 2], prm, limits, K, row)
-            if not ok:
+            if not _assemble_F(P[n, 0], P[n, 1], P[n, 2], prm, limits, F):
                 out[n, 0] = np.nan
                 out[n, 1] = np.nan
                 continue
-            lo, hi = _sym_eig_minmax(K, dd, ee, v, pv)
+            lo, hi, ok = _extremes_schur(F, w, G, H, Q, Gi, X, Y)
+            if not ok:
+                # fallback: the full solver on K = F^T F, stored in reversed order
+                for i in range(6):
+                    for j in range(i, 6):
+                        acc = 0.0
+                        for k in range(6):
+                            acc += F[k, i] * F[k, j]
+                        K[5 - i, 5 - j] = acc
+                        K[5 - j, 5 - i] = acc
+                lo, hi = _sym_eig_minmax(K, dd, ee, v, pv)
             out[n, 0] = lo
             out[n, 1] = hi
+
+
+def _assemble_F(px, py, pz, prm, limits, F):  # pragma: no cover - compiled
+    """F = chi^(1/2) J at one pose (so that K = F^T F); False if out of reach or singular."""
+    l = prm[45]
+    stroke = prm[46]
+    cos_cone = prm[47]
+    C_drive = prm[48]
+    C_leg = prm[49]
+    C_tor = prm[50]
+    W = prm[51]
+    for i in range(3):
+        ex = px + prm[9 + 3 * i] - prm[3 * i]
+        ey = py + prm[10 + 3 * i] - prm[3 * i + 1]
+        ez = pz + prm[11 + 3 * i] - prm[3 * i + 2]
+        hx = prm[18 + 3 * i]
+        hy = prm[19 + 3 * i]
+        hz = prm[20 + 3 * i]
+        he = hx * ex + hy * ey + hz * ez
+        e2 = ex * ex + ey * ey + ez * ez
+        disc = he * he - e2 + l * l
+        if not disc >= 0.0:
+            return False
+        sq = math.sqrt(disc)
+        if he + sq > 0.0:
+            d = (e2 - l * l) / (he + sq)
+        else:
+            d = he - sq
+        kx = (ex - d * hx) / l
+        ky = (ey - d * hy) / l
+        kz = (ez - d * hz) / l
+        if limits:
+            ck = kx * prm[36 + 3 * i] + ky * prm[37 + 3 * i] + kz * prm[38 + 3 * i]
+            if abs(d) > stroke * (1 + 1e-12) or ck < cos_cone - 1e-12:
+                return False
+        kh = sq / l
+        s2x = prm[27 + 3 * i]
+        s2y = prm[28 + 3 * i]
+        s2z = prm[29 + 3 * i]
+        ks = kx * s2x + ky * s2y + kz * s2z
+        kr2 = 1.0 - ks * ks
+        if kh < 1e-12 or kr2 < 1e-24:
+            return False
+        kr = math.sqrt(kr2)
+        bx = prm[9 + 3 * i]
+        by = prm[10 + 3 * i]
+        bz = prm[11 + 3 * i]
+        sa = math.sqrt(1.0 / (kh * C_drive + C_leg)) / kh        # sqrt(K_a,i) / (k.h)
+        F[i, 0] = sa * kx
+        F[i, 1] = sa * ky
+        F[i, 2] = sa * kz
+        F[i, 3] = sa * W * (by * kz - bz * ky)
+        F[i, 4] = sa * W * (bz * kx - bx * kz)
+        F[i, 5] = sa * W * (bx * ky - by * kx)
+        sc = math.sqrt(1.0 / (C_tor * kr)) / kr                  # sqrt(K_c,i) / |k - (k.s2) s2|
+        F[3 + i, 0] = 0.0
+        F[3 + i, 1] = 0.0
+        F[3 + i, 2] = 0.0
+        F[3 + i, 3] = sc * (kx - ks * s2x)
+        F[3 + i, 4] = sc * (ky - ks * s2y)
+        F[3 + i, 5] = sc * (kz - ks * s2z)
+    return True
+
+
+
+
+def _inv3(A, r0, c0, B, s0, t0):  # pragma: no cover - compiled
+    """B[s0:s0+3, t0:t0+3] = inverse of A[r0:r0+3, c0:c0+3]; False if singular."""
+    a = A[r0, c0]
+    b = A[r0, c0 + 1]
+    c = A[r0, c0 + 2]
+    d = A[r0 + 1, c0]
+    e = A[r0 + 1, c0 + 1]
+    f = A[r0 + 1, c0 + 2]
+    g = A[r0 + 2, c0]
+    h = A[r0 + 2, c0 + 1]
+    k = A[r0 + 2, c0 + 2]
+    c00 = e * k - f * h
+    c01 = f * g - d * k
+    c02 = d * h - e * g
+    det = a * c00 + b * c01 + c * c02
+    scale = (abs(a) + abs(b) + abs(c)) * (abs(d) + abs(e) + abs(f)) * (abs(g) + abs(h) + abs(k))
+    if not abs(det) > 1e-12 * scale:
+        return False
+    idet = 1.0 / det
+    B[s0, t0] = c00 * idet
+    B[s0, t0 + 1] = (c * h - b * k) * idet
+    B[s0, t0 + 2] = (b * f - c * e) * idet
+    B[s0 + 1, t0] = c01 * idet
+    B[s0 + 1, t0 + 1] = (a * k - c * g) * idet
+    B[s0 + 1, t0 + 2] = (c * d - a * f) * idet
+    B[s0 + 2, t0] = c02 * idet
+    B[s0 + 2, t0 + 1] = (b * g - a * h) * idet
+    B[s0 + 2, t0 + 2] = (a * e - b * d) * idet
+    return True
+
+
+def _sym3_ext(s00, s01, s02, s11, s12, s22, want_top):  # pragma: no cover - compiled
+    """Largest (``want_top``) or smallest eigenvalue of a symmetric 3x3 matrix.
+
+    The trigonometric formula is used for an eigenvalue that is isolated (it is
+    accurate to a few eps there); when the wanted one belongs to a (nearly)
+    double pair, where the trigonometric value is only good to ~sqrt(eps), the
+    isolated eigenvalue's eigenvector is found from a cross product of two rows
+    of S - e I and the wanted value from the exact 2x2 problem on its
+    orthogonal complement.
+    """
+    q = (s00 + s11 + s22) / 3.0
+    a = s00 - q
+    b = s11 - q
+    c = s22 - q
+    p2 = a * a + b * b + c * c + 2.0 * (s01 * s01 + s02 * s02 + s12 * s12)
+    if p2 <= 0.0:
+        return q
+    p = math.sqrt(p2 / 6.0)
+    ip = 1.0 / p
+    r = 0.5 * ip * ip * ip * (a * (b * c - s12 * s12) - s01 * (s01 * c - s12 * s02)
+                              + s02 * (s01 * s12 - b * s02))
+    if r >= 1.0:
+        phi = 0.0
+    elif r <= -1.0:
+        phi = math.pi / 3.0
+    else:
+        phi = math.acos(r) / 3.0
+    if want_top and r > 0.0:
+        return q + 2.0 * p * math.cos(phi)                  # isolated largest
+    if (not want_top) and r <= 0.0:
+        return q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)   # isolated smallest
+    if want_top:
+        e = q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)
+    else:
+        e = q + 2.0 * p * math.cos(phi)
+    r0x, r0y, r0z = s00 - e, s01, s02
+    r1x, r1y, r1z = s01, s11 - e, s12
+    r2x, r2y, r2z = s02, s12, s22 - e
+    ax_, ay_, az_ = r0y * r1z - r0z * r1y, r0z * r1x - r0x * r1z, r0x * r1y - r0y * r1x
+    bx_, by_, bz_ = r0y * r2z - r0z * r2y, r0z * r2x - r0x * r2z, r0x * r2y - r0y * r2x
+    cx_, cy_, cz_ = r1y * r2z - r1z * r2y, r1z * r2x - r1x * r2z, r1x * r2y - r1y * r2x
+    na = ax_ * ax_ + ay_ * ay_ + az_ * az_
+    nb = bx_ * bx_ + by_ * by_ + bz_ * bz_
+    nc = cx_ * cx_ + cy_ * cy_ + cz_ * cz_
+    if na >= nb and na >= nc:
+        vx, vy, vz, nv = ax_, ay_, az_, na
+    elif nb >= nc:
+        vx, vy, vz, nv = bx_, by_, bz_, nb
+    else:
+        vx, vy, vz, nv = cx_, cy_, cz_, nc
+    if not nv > 0.0:
+        if want_top:
+            return q + 2.0 * p * math.cos(phi)
+        return q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)
+    inv = 1.0 / math.sqrt(nv)
+    vx *= inv
+    vy *= inv
+    vz *= inv
+    if abs(vx) <= abs(vy) and abs(vx) <= abs(vz):
+        ux, uy, uz = 0.0, vz, -vy
+    elif abs(vy) <= abs(vz):
+        ux, uy, uz = -vz, 0.0, vx
+    else:
+        ux, uy, uz = vy, -vx, 0.0
+    inv = 1.0 / math.sqrt(ux * ux + uy * uy + uz * uz)
+    ux *= inv
+    uy *= inv
+    uz *= inv
+    wx, wy, wz = vy * uz - vz * uy, vz * ux - vx * uz, vx * uy - vy * ux
+    Sux = s00 * ux + s01 * uy + s02 * uz
+    Suy = s01 * ux + s11 * uy + s12 * uz
+    Suz = s02 * ux + s12 * uy + s22 * uz
+    Swx = s00 * wx + s01 * wy + s02 * wz
+    Swy = s01 * wx + s11 * wy + s12 * wz
+    Swz = s02 * wx + s12 * wy + s22 * wz
+    al = ux * Sux + uy * Suy + uz * Suz
+    be = wx * Sux + wy * Suy + wz * Suz
+    ga = wx * Swx + wy * Swy + wz * Swz
+    h = 0.5 * (al - ga)
+    rad = math.sqrt(h * h + be * be)
+    if want_top:
+        return 0.5 * (al + ga) + rad
+    return 0.5 * (al + ga) - rad
+
+
+def _reduce_gen(w, lam):  # pragma: no cover - compiled
+    """L^-1 A L^-T for M = I + B(lam) = L L^T (w holds B_k and A); writes w[36:42], returns 36."""
+    l2 = lam * lam
+    m0 = 1.0 + w[0] + lam * w[12] + l2 * w[6] + l2 * lam * w[18]
+    m1 = w[1] + lam * w[13] + l2 * w[7] + l2 * lam * w[19]
+    m2 = w[2] + lam * w[14] + l2 * w[8] + l2 * lam * w[20]
+    m3 = 1.0 + w[3] + lam * w[15] + l2 * w[9] + l2 * lam * w[21]
+    m4 = w[4] + lam * w[16] + l2 * w[10] + l2 * lam * w[22]
+    m5 = 1.0 + w[5] + lam * w[17] + l2 * w[11] + l2 * lam * w[23]
+    l00 = math.sqrt(m0)
+    l10 = m1 / l00
+    l20 = m2 / l00
+    l11 = math.sqrt(m3 - l10 * l10)
+    l21 = (m4 - l20 * l10) / l11
+    l22 = math.sqrt(m5 - l20 * l20 - l21 * l21)
+    i00 = 1.0 / l00
+    i11 = 1.0 / l11
+    i22 = 1.0 / l22
+    i10 = -l10 * i00 * i11
+    i21 = -l21 * i11 * i22
+    i20 = -(l20 * i00 + l21 * i10) * i22
+    a00, a01, a02, a11, a12, a22 = w[24], w[25], w[26], w[27], w[28], w[29]
+    r0x = i00 * a00
+    r0y = i00 * a01
+    r0z = i00 * a02
+    r1x = i10 * a00 + i11 * a01
+    r1y = i10 * a01 + i11 * a11
+    r1z = i10 * a02 + i11 * a12
+    r2x = i20 * a00 + i21 * a01 + i22 * a02
+    r2y = i20 * a01 + i21 * a11 + i22 * a12
+    r2z = i20 * a02 + i21 * a12 + i22 * a22
+    w[36] = r0x * i00
+    w[37] = r0x * i10 + r0y * i11
+    w[38] = r0x * i20 + r0y * i21 + r0z * i22
+    w[39] = r1x * i10 + r1y * i11
+    w[40] = r1x * i20 + r1y * i21 + r1z * i22
+    w[41] = r2x * i20 + r2y * i21 + r2z * i22
+    return 36
+
+
+def _sym3_trig(o, w, want_top):  # pragma: no cover - compiled
+    """Trigonometric largest/smallest eigenvalue of the 3x3 in w[o:o+6] (~sqrt(eps) if double)."""
+    s00, s01, s02, s11, s12, s22 = w[o], w[o + 1], w[o + 2], w[o + 3], w[o + 4], w[o + 5]
+    q = (s00 + s11 + s22) / 3.0
+    a = s00 - q
+    b = s11 - q
+    c = s22 - q
+    p2 = a * a + b * b + c * c + 2.0 * (s01 * s01 + s02 * s02 + s12 * s12)
+    if p2 <= 0.0:
+        return q
+    p = math.sqrt(p2 / 6.0)
+    ip = 1.0 / p
+    r = 0.5 * ip * ip * ip * (a * (b * c - s12 * s12) - s01 * (s01 * c - s12 * s02)
+                              + s02 * (s01 * s12 - b * s02))
+    r = min(1.0, max(-1.0, r))
+    phi = math.acos(r) / 3.0
+    if want_top:
+        return q + 2.0 * p * math.cos(phi)
+    return q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)
+
+
+def _sym3_vecs(o, w, want_top):  # pragma: no cover - compiled
+    """As :func:`_sym3_ext` for the 3x3 in w[o:o+6], also storing in w[42:52] the
+    vectors that :func:`_sym3_reuse` needs: the isolated eigenvector v, an
+    orthonormal pair (u, x) spanning its complement, and whether the wanted
+    eigenvalue is the isolated one (w[51] = 1) or in the pair (w[51] = 0)."""
+    s00, s01, s02, s11, s12, s22 = w[o], w[o + 1], w[o + 2], w[o + 3], w[o + 4], w[o + 5]
+    q = (s00 + s11 + s22) / 3.0
+    a = s00 - q
+    b = s11 - q
+    c = s22 - q
+    p2 = a * a + b * b + c * c + 2.0 * (s01 * s01 + s02 * s02 + s12 * s12)
+    if p2 <= 0.0:
+        w[42], w[43], w[44] = 1.0, 0.0, 0.0
+        w[45], w[46], w[47] = 0.0, 1.0, 0.0
+        w[48], w[49], w[50] = 0.0, 0.0, 1.0
+        w[51] = 1.0
+        return q
+    p = math.sqrt(p2 / 6.0)
+    ip = 1.0 / p
+    r = 0.5 * ip * ip * ip * (a * (b * c - s12 * s12) - s01 * (s01 * c - s12 * s02)
+                              + s02 * (s01 * s12 - b * s02))
+    r = min(1.0, max(-1.0, r))
+    phi = math.acos(r) / 3.0
+    if r > 0.0:                        # the largest is isolated
+        e = q + 2.0 * p * math.cos(phi)
+        iso = want_top
+    else:                              # the smallest is isolated
+        e = q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)
+        iso = not want_top
+    r0x, r0y, r0z = s00 - e, s01, s02
+    r1x, r1y, r1z = s01, s11 - e, s12
+    r2x, r2y, r2z = s02, s12, s22 - e
+    ax_, ay_, az_ = r0y * r1z - r0z * r1y, r0z * r1x - r0x * r1z, r0x * r1y - r0y * r1x
+    bx_, by_, bz_ = r0y * r2z - r0z * r2y, r0z * r2x - r0x * r2z, r0x * r2y - r0y * r2x
+    cx_, cy_, cz_ = r1y * r2z - r1z * r2y, r1z * r2x - r1x * r2z, r1x * r2y - r1y * r2x
+    na = ax_ * ax_ + ay_ * ay_ + az_ * az_
+    nb = bx_ * bx_ + by_ * by_ + bz_ * bz_
+    nc = cx_ * cx_ + cy_ * cy_ + cz_ * cz_
+    if na >= nb and na >= nc:
+        vx, vy, vz, nv = ax_, ay_, az_, na
+    elif nb >= nc:
+        vx, vy, vz, nv = bx_, by_, bz_, nb
+    else:
+        vx, vy, vz, nv = cx_, cy_, cz_, nc
+    if not nv > 0.0:
+        return -1.0                    # caller's convergence test fails -> fallback
+    inv = 1.0 / math.sqrt(nv)
+    vx *= inv
+    vy *= inv
+    vz *= inv
+    if abs(vx) <= abs(vy) and abs(vx) <= abs(vz):
+        ux, uy, uz = 0.0, vz, -vy
+    elif abs(vy) <= abs(vz):
+        ux, uy, uz = -vz, 0.0, vx
+    else:
+        ux, uy, uz = vy, -vx, 0.0
+    inv = 1.0 / math.sqrt(ux * ux + uy * uy + uz * uz)
+    ux *= inv
+    uy *= inv
+    uz *= inv
+    xx, xy, xz = vy * uz - vz * uy, vz * ux - vx * uz, vx * uy - vy * ux
+    w[42], w[43], w[44] = vx, vy, vz
+    w[45], w[46], w[47] = ux, uy, uz
+    w[48], w[49], w[50] = xx, xy, xz
+    w[51] = 1.0 if iso else 0.0
+    return _sym3_reuse(o, w, want_top)
+
+
+def _sym3_reuse(o, w, want_top):  # pragma: no cover - compiled
+    """Wanted eigenvalue of the 3x3 in w[o:o+6] from the vectors stored by
+    :func:`_sym3_vecs` for a nearby matrix: Rayleigh quotient of v, or the exact
+    2x2 problem on (u, x); the error is second order in the change of matrix."""
+    s00, s01, s02, s11, s12, s22 = w[o], w[o + 1], w[o + 2], w[o + 3], w[o + 4], w[o + 5]
+    if w[51] == 1.0:
+        vx, vy, vz = w[42], w[43], w[44]
+        return (vx * (s00 * vx + s01 * vy + s02 * vz) + vy * (s01 * vx + s11 * vy + s12 * vz)
+                + vz * (s02 * vx + s12 * vy + s22 * vz))
+    ux, uy, uz = w[45], w[46], w[47]
+    xx, xy, xz = w[48], w[49], w[50]
+    Sux = s00 * ux + s01 * uy + s02 * uz
+    Suy = s01 * ux + s11 * uy + s12 * uz
+    Suz = s02 * ux + s12 * uy + s22 * uz
+    Sxx = s00 * xx + s01 * xy + s02 * xz
+    Sxy = s01 * xx + s11 * xy + s12 * xz
+    Sxz = s02 * xx + s12 * xy + s22 * xz
+    al = ux * Sux + uy * Suy + uz * Suz
+    be = xx * Sux + xy * Suy + xz * Suz
+    ga = xx * Sxx + xy * Sxy + xz * Sxz
+    h = 0.5 * (al - ga)
+    rad = math.sqrt(h * h + be * be)
+    if want_top:
+        return 0.5 * (al + ga) + rad
+    return 0.5 * (al + ga) - rad
+
+
+def _series_T(w, lam):  # pragma: no cover - compiled
+    """T(lam) = U + V V^T/lam + V Z V^T/lam^2 + V Z^2 V^T/lam^3 into w[36:42]; returns 36."""
+    il = 1.0 / lam
+    il2 = il * il
+    for k in range(6):
+        w[36 + k] = w[k] + il * w[6 + k] + il2 * w[12 + k] + il2 * il * w[18 + k]
+    return 36
+
+
+def _mul3(A, ta, B, tb, C):  # pragma: no cover - compiled
+    """C = op(A) op(B) for 3x3 arrays, op = transpose when ta / tb (ta and tb not both)."""
+    if ta:
+        for i in range(3):
+            for j in range(3):
+                C[i, j] = A[0, i] * B[0, j] + A[1, i] * B[1, j] + A[2, i] * B[2, j]
+    elif tb:
+        for i in range(3):
+            for j in range(3):
+                C[i, j] = A[i, 0] * B[j, 0] + A[i, 1] * B[j, 1] + A[i, 2] * B[j, 2]
+    else:
+        for i in range(3):
+            for j in range(3):
+                C[i, j] = A[i, 0] * B[0, j] + A[i, 1] * B[1, j] + A[i, 2] * B[2, j]
+
+
+def _gram3(A, out, o):  # pragma: no cover - compiled
+    """out[o:o+6] = upper triangle (00, 01, 02, 11, 12, 22) of A^T A."""
+    out[o] = A[0, 0] * A[0, 0] + A[1, 0] * A[1, 0] + A[2, 0] * A[2, 0]
+    out[o + 1] = A[0, 0] * A[0, 1] + A[1, 0] * A[1, 1] + A[2, 0] * A[2, 1]
+    out[o + 2] = A[0, 0] * A[0, 2] + A[1, 0] * A[1, 2] + A[2, 0] * A[2, 2]
+    out[o + 3] = A[0, 1] * A[0, 1] + A[1, 1] * A[1, 1] + A[2, 1] * A[2, 1]
+    out[o + 4] = A[0, 1] * A[0, 2] + A[1, 1] * A[1, 2] + A[2, 1] * A[2, 2]
+    out[o + 5] = A[0, 2] * A[0, 2] + A[1, 2] * A[1, 2] + A[2, 2] * A[2, 2]
+
+
+def _extremes_schur(F, w, G, H, Q, Gi, X, Y):  # pragma: no cover - compiled
+    """(lambda_min, lambda_max, ok) of K = F^T F by two exact 3x3 secular problems.
+
+    F = chi^(1/2) J = [[G, H], [0, Q]] (actuation rows G, H ~ 1e4; constraint
+    rows Q ~ 30).  With S(lam) the Schur complement of G^T G - lam in K - lam,
+
+    - lambda_min is the smallest root of lam = min eig(Q^T Q, I + B(lam)),
+      B(lam) = H^T (G G^T - lam)^-1 H = sum_k lam^k H^T P^(k+1) H, P = (G G^T)^-1;
+    - lambda_max is the largest root of lam = max eig(T(lam)) with
+      T(lam) = G G^T + H H^T + V (lam - Z)^-1 V^T, V = H Q^T, Z = Q Q^T,
+
+    both fixed points contract by ~1e-7 per step for this machine.  ok is False
+    (and the caller falls back to the QL solver) when a series or a fixed point
+    does not converge to machine precision, i.e. near singular poses.
+    """
+    for i in range(3):
+        for j in range(3):
+            G[i, j] = F[i, j]
+            H[i, j] = F[i, 3 + j]
+            Q[i, j] = F[3 + i, 3 + j]
+    if not _inv3(G, 0, 0, Gi, 0, 0):
+        return 0.0, 0.0, False
+    trP = 0.0
+    for i in range(3):
+        for j in range(3):
+            trP += Gi[i, j] * Gi[i, j]
+    # B_k = H^T P^(k+1) H, k = 0..3, into w[0:24]; A = Q^T Q into w[24:30]
+    _mul3(Gi, False, H, False, X)          # G^-1 H
+    _gram3(X, w, 0)
+    _mul3(Gi, True, X, False, Y)           # P H
+    _gram3(Y, w, 12)
+    _mul3(Gi, False, Y, False, X)          # G^-1 P H
+    _gram3(X, w, 6)
+    _mul3(Gi, True, X, False, Y)           # P^2 H
+    _gram3(Y, w, 18)
+    _gram3(Q, w, 24)
+    # stored: B0 in w[0:6], B1 in w[12:18], B2 in w[6:12], B3 in w[18:24]
+    # fixed point lam = mu(lam): a cheap trigonometric value at lam = 0, the robust
+    # value (and its eigenvectors) at lam_1, then the same vectors at lam_2; the
+    # contraction c = (lam_3 - lam_2)/(lam_2 - lam_1) (~1e-7 here) bounds the error
+    lam1 = _sym3_trig(_reduce_gen(w, 0.0), w, False)
+    lam2 = _sym3_vecs(_reduce_gen(w, lam1), w, False)
+    lam3 = _sym3_reuse(_reduce_gen(w, lam2), w, False)
+    d2 = lam2 - lam1
+    d3 = lam3 - lam2
+    if not (lam3 > 0.0 and lam2 > 0.0):
+        return 0.0, 0.0, False
+    if d2 != 0.0:
+        c = d3 / d2
+        if not abs(c) <= 1e-2 or abs(c * c * d3) > 1e-15 * lam3:
+            return 0.0, 0.0, False
+        lam = lam3 + d3 * c / (1.0 - c)            # Aitken: lam* - lam3 = c (lam* - lam2)
+    elif d3 == 0.0:
+        lam = lam3
+    else:
+        return 0.0, 0.0, False
+    if lam * trP > 1e-4:
+        return 0.0, 0.0, False
+    lo = lam
+    # lambda_max: U = G G^T + H H^T, V = H Q^T, Z = Q Q^T
+    _mul3(H, False, Q, True, X)                        # V
+    for i in range(3):
+        for j in range(3):
+            acc = 0.0
+            for k in range(3):
+                acc += Q[i, k] * Q[j, k]
+            Y[i, j] = acc                              # Z
+    _mul3(X, False, Y, False, Gi)                      # V Z   (Gi no longer needed)
+    trZ = Y[0, 0] + Y[1, 1] + Y[2, 2]
+    mm = 0
+    for i in range(3):
+        for j in range(i, 3):
+            u = 0.0
+            v1 = 0.0
+            v2 = 0.0
+            v3 = 0.0
+            for k in range(3):
+                u += G[i, k] * G[j, k] + H[i, k] * H[j, k]
+                v1 += X[i, k] * X[j, k]
+                v2 += Gi[i, k] * X[j, k]
+                v3 += Gi[i, k] * Gi[j, k]
+            w[mm] = u
+            w[6 + mm] = v1
+            w[12 + mm] = v2
+            w[18 + mm] = v3
+            mm += 1
+    lam0 = _sym3_trig(0, w, True)
+    if not lam0 > 0.0:
+        return 0.0, 0.0, False
+    lam1 = _sym3_vecs(_series_T(w, lam0), w, True)
+    if not lam1 > 0.0:
+        return 0.0, 0.0, False
+    lam2 = _sym3_reuse(_series_T(w, lam1), w, True)
+    d1 = lam1 - lam0
+    d2 = lam2 - lam1
+    if d1 != 0.0:
+        c = d2 / d1
+        if not abs(c) <= 1e-2 or abs(c * c * d2) > 1e-15 * lam2:
+            return 0.0, 0.0, False
+        lam = lam2 + d2 * c / (1.0 - c)
+    elif d2 == 0.0:
+        lam = lam2
+    else:
+        return 0.0, 0.0, False
+    if trZ / lam > 1e-4:
+        return 0.0, 0.0, False
+    return lo, lam, True
 
 
 def _assemble(px, py, pz, prm, limits, K, row):  # pragma: no cover - compiled
@@ -708,6 +1213,17 @@ if HAVE_NUMBA:
     _FM = {"contract"}
     _sym_eig_minmax = _numba.njit(cache=True, fastmath=_FM)(_sym_eig_minmax)
     _assemble = _numba.njit(cache=True, fastmath=_FM)(_assemble)
+    _assemble_F = _numba.njit(cache=True, fastmath=_FM)(_assemble_F)
+    _inv3 = _numba.njit(cache=True, fastmath=_FM)(_inv3)
+    _sym3_ext = _numba.njit(cache=True, fastmath=_FM)(_sym3_ext)
+    _mul3 = _numba.njit(cache=True, fastmath=_FM)(_mul3)
+    _reduce_gen = _numba.njit(cache=True, fastmath=_FM)(_reduce_gen)
+    _series_T = _numba.njit(cache=True, fastmath=_FM)(_series_T)
+    _sym3_trig = _numba.njit(cache=True, fastmath=_FM)(_sym3_trig)
+    _sym3_vecs = _numba.njit(cache=True, fastmath=_FM)(_sym3_vecs)
+    _sym3_reuse = _numba.njit(cache=True, fastmath=_FM)(_sym3_reuse)
+    _gram3 = _numba.njit(cache=True, fastmath=_FM)(_gram3)
+    _extremes_schur = _numba.njit(cache=True, fastmath=_FM)(_extremes_schur)
     _extremes_kernel = _numba.njit(cache=True, parallel=True, fastmath=_FM)(_extremes_body)
 else:  # pragma: no cover
     _prange = range

@@ -272,6 +272,36 @@ def test_numba_and_numpy_backends_agree():
                                M.eigen_extremes(P, backend="numpy"), rtol=1e-9)
 
 
+@pytest.mark.skipif(not HAVE_NUMBA, reason="numba not installed")
+def test_fast_path_falls_back_at_a_singular_pose():
+    # legs coplanar (limits off): G is singular, the secular solver declines, QL answers
+    P = np.array([[0.0, 0.0, 0.1], M.home()])
+    E = M.eigen_extremes(P, limits=False)
+    w = np.linalg.eigvalsh(M.stiffness(P, limits=False))
+    np.testing.assert_allclose(E[:, 1], w[:, -1], rtol=1e-12)
+    assert np.all(np.abs(E[:, 0] - w[:, 0]) < 50 * np.finfo(float).eps * w[:, -1])
+    assert E[0, 0] < 1e-6 * E[0, 1]
+
+
+@pytest.mark.skipif(not HAVE_NUMBA, reason="numba not installed")
+def test_fast_path_matches_high_precision():
+    mp = pytest.importorskip("mpmath")
+    mp.mp.dps = 40
+    m = PUU3(alpha=math.radians(80))        # ill-conditioned: eigvalsh is off by ~1e-8 here
+    P = m.usable_cube(0.1, 0.05).reshape(-1, 3)
+    P = P[m.within_limits(P)]
+    assert len(P) > 10
+    E = m.eigen_extremes(P)
+    for p, e in zip(P, E):
+        # K = J^T chi J in 40 digits from the double J and chi (forming K in double
+        # would already move lambda_min by ~eps * lambda_max)
+        J = mp.matrix(m.jacobian(p).tolist())
+        chi = mp.diag(m.joint_stiffness(p).tolist())
+        ev = sorted(mp.eigsy(J.T * chi * J)[0])
+        assert abs(e[0] - float(ev[0])) <= 1e-12 * float(ev[0])
+        assert abs(e[1] - float(ev[-1])) <= 1e-12 * float(ev[-1])
+
+
 # ---------------------------------------------------------------- bad input
 @pytest.mark.parametrize("name, value", [
     ("a", -0.3), ("a", 0.0), ("b", 0.0), ("b", -0.1), ("l", 0.0), ("l", -1.0),
