@@ -5,6 +5,14 @@ parts:
     chapters:
       - file: book/conventions
       - file: notebooks/01-two-arm-springs
+  - caption: Nagai and Liu's procedure
+    chapters:
+      - file: notebooks/02-planar-procedure
+      - file: notebooks/03-finite-elements
+  - caption: The 3-PUU machine (Li and Xu)
+    chapters:
+      - file: notebooks/05-puu-stiffness
+      - file: notebooks/06-eigenscrews
   - caption: Reference
     chapters:
       - file: book/errata
