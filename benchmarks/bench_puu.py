@@ -24,12 +24,12 @@ import numpy as np
 from stiffkit.puu import HAVE_NUMBA, PUU3
 
 
-def best_of(f, repeat):
+def best_of(f, repeat, clock=time.perf_counter):
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = clock()
         f()
-        times.append(time.perf_counter() - t0)
+        times.append(clock() - t0)
     return min(times), float(np.median(times))
 
 
@@ -74,6 +74,15 @@ def main() -> None:
     print(f"Python loop (ik + stiffness + eigvalsh per pose, {sub.shape[0]} poses): "
           f"{loop_rate:.0f} poses/s")
     print(f"ratio vectorised / loop: {rate / loop_rate:.0f}x")
+
+    # CPU time (all threads of this process): what the work costs when other
+    # processes share the cores; 2 / cost is the rate on two dedicated cores
+    cv, _ = best_of(lambda: m.eigen_extremes(P), args.repeat, time.process_time)
+    cl, _ = best_of(loop, 1, time.process_time)
+    per_pose = cv / n
+    print(f"CPU cost: vectorised {per_pose * 1e9:.0f} ns/pose (all threads) -> "
+          f"{2 / per_pose / 1e6:.2f} M poses/s on 2 dedicated cores; loop {cl / sub.shape[0] * 1e6:.0f} us/pose; "
+          f"CPU-time ratio {cl / sub.shape[0] / per_pose:.0f}x")
     idx = [int(np.flatnonzero((P == p).all(1))[0]) for p in sub[:50]]
     err = np.abs(E[idx] - out[:50]) / np.abs(out[:50])
     print(f"check: max relative difference to eigvalsh on 50 poses: {err.max():.1e}")
