@@ -31,7 +31,7 @@ centre P, base-frame axes, SI units (m, rad, N, N m).
     >>> import numpy as np
     >>> from stiffkit.puu import PUU3
     >>> m = PUU3()
-    >>> np.round(m.home(), 4)
+    >>> np.round(m.home(), 4) + 0.0        # (+ 0.0 turns -0. into 0.)
     array([ 0.    ,  0.    , -0.2236])
     >>> np.round(m.stiffness(m.home())[2, 2] / 1e7, 4)
     np.float64(22.7228)
@@ -747,91 +747,6 @@ def _inv3(A, r0, c0, B, s0, t0):  # pragma: no cover - compiled
     return True
 
 
-def _sym3_ext(s00, s01, s02, s11, s12, s22, want_top):  # pragma: no cover - compiled
-    """Largest (``want_top``) or smallest eigenvalue of a symmetric 3x3 matrix.
-
-    The trigonometric formula is used for an eigenvalue that is isolated (it is
-    accurate to a few eps there); when the wanted one belongs to a (nearly)
-    double pair, where the trigonometric value is only good to ~sqrt(eps), the
-    isolated eigenvalue's eigenvector is found from a cross product of two rows
-    of S - e I and the wanted value from the exact 2x2 problem on its
-    orthogonal complement.
-    """
-    q = (s00 + s11 + s22) / 3.0
-    a = s00 - q
-    b = s11 - q
-    c = s22 - q
-    p2 = a * a + b * b + c * c + 2.0 * (s01 * s01 + s02 * s02 + s12 * s12)
-    if p2 <= 0.0:
-        return q
-    p = math.sqrt(p2 / 6.0)
-    ip = 1.0 / p
-    r = 0.5 * ip * ip * ip * (a * (b * c - s12 * s12) - s01 * (s01 * c - s12 * s02)
-                              + s02 * (s01 * s12 - b * s02))
-    if r >= 1.0:
-        phi = 0.0
-    elif r <= -1.0:
-        phi = math.pi / 3.0
-    else:
-        phi = math.acos(r) / 3.0
-    if want_top and r > 0.0:
-        return q + 2.0 * p * math.cos(phi)                  # isolated largest
-    if (not want_top) and r <= 0.0:
-        return q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)   # isolated smallest
-    if want_top:
-        e = q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)
-    else:
-        e = q + 2.0 * p * math.cos(phi)
-    r0x, r0y, r0z = s00 - e, s01, s02
-    r1x, r1y, r1z = s01, s11 - e, s12
-    r2x, r2y, r2z = s02, s12, s22 - e
-    ax_, ay_, az_ = r0y * r1z - r0z * r1y, r0z * r1x - r0x * r1z, r0x * r1y - r0y * r1x
-    bx_, by_, bz_ = r0y * r2z - r0z * r2y, r0z * r2x - r0x * r2z, r0x * r2y - r0y * r2x
-    cx_, cy_, cz_ = r1y * r2z - r1z * r2y, r1z * r2x - r1x * r2z, r1x * r2y - r1y * r2x
-    na = ax_ * ax_ + ay_ * ay_ + az_ * az_
-    nb = bx_ * bx_ + by_ * by_ + bz_ * bz_
-    nc = cx_ * cx_ + cy_ * cy_ + cz_ * cz_
-    if na >= nb and na >= nc:
-        vx, vy, vz, nv = ax_, ay_, az_, na
-    elif nb >= nc:
-        vx, vy, vz, nv = bx_, by_, bz_, nb
-    else:
-        vx, vy, vz, nv = cx_, cy_, cz_, nc
-    if not nv > 0.0:
-        if want_top:
-            return q + 2.0 * p * math.cos(phi)
-        return q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)
-    inv = 1.0 / math.sqrt(nv)
-    vx *= inv
-    vy *= inv
-    vz *= inv
-    if abs(vx) <= abs(vy) and abs(vx) <= abs(vz):
-        ux, uy, uz = 0.0, vz, -vy
-    elif abs(vy) <= abs(vz):
-        ux, uy, uz = -vz, 0.0, vx
-    else:
-        ux, uy, uz = vy, -vx, 0.0
-    inv = 1.0 / math.sqrt(ux * ux + uy * uy + uz * uz)
-    ux *= inv
-    uy *= inv
-    uz *= inv
-    wx, wy, wz = vy * uz - vz * uy, vz * ux - vx * uz, vx * uy - vy * ux
-    Sux = s00 * ux + s01 * uy + s02 * uz
-    Suy = s01 * ux + s11 * uy + s12 * uz
-    Suz = s02 * ux + s12 * uy + s22 * uz
-    Swx = s00 * wx + s01 * wy + s02 * wz
-    Swy = s01 * wx + s11 * wy + s12 * wz
-    Swz = s02 * wx + s12 * wy + s22 * wz
-    al = ux * Sux + uy * Suy + uz * Suz
-    be = wx * Sux + wy * Suy + wz * Suz
-    ga = wx * Swx + wy * Swy + wz * Swz
-    h = 0.5 * (al - ga)
-    rad = math.sqrt(h * h + be * be)
-    if want_top:
-        return 0.5 * (al + ga) + rad
-    return 0.5 * (al + ga) - rad
-
-
 def _reduce_gen(w, lam):  # pragma: no cover - compiled
     """L^-1 A L^-T for M = I + B(lam) = L L^T (w holds B_k and A); writes w[36:42], returns 36."""
     l2 = lam * lam
@@ -894,10 +809,17 @@ def _sym3_trig(o, w, want_top):  # pragma: no cover - compiled
 
 
 def _sym3_vecs(o, w, want_top):  # pragma: no cover - compiled
-    """As :func:`_sym3_ext` for the 3x3 in w[o:o+6], also storing in w[42:52] the
-    vectors that :func:`_sym3_reuse` needs: the isolated eigenvector v, an
-    orthonormal pair (u, x) spanning its complement, and whether the wanted
-    eigenvalue is the isolated one (w[51] = 1) or in the pair (w[51] = 0)."""
+    """Largest (``want_top``) or smallest eigenvalue of the symmetric 3x3 in w[o:o+6].
+
+    The trigonometric formula is accurate to a few eps only for the eigenvalue
+    that is isolated (the largest if r > 0, else the smallest); for one of a
+    (nearly) double pair it is good to ~sqrt(eps) only.  So the isolated
+    eigenvalue's eigenvector v is found from the largest cross product of two
+    rows of S - e I, and a pair member from the exact 2x2 problem on the
+    orthonormal complement (u, x) of v.  v, u, x and which case applies
+    (w[51] = 1: the isolated one is wanted) are stored in w[42:52] for
+    :func:`_sym3_reuse`.
+    """
     s00, s01, s02, s11, s12, s22 = w[o], w[o + 1], w[o + 2], w[o + 3], w[o + 4], w[o + 5]
     q = (s00 + s11 + s22) / 3.0
     a = s00 - q
@@ -1132,90 +1054,13 @@ def _extremes_schur(F, w, G, H, Q, Gi, X, Y):  # pragma: no cover - compiled
     return lo, lam, True
 
 
-def _assemble(px, py, pz, prm, limits, K, row):  # pragma: no cover - compiled
-    """K = J^T chi J at one pose into K (6x6); False if out of reach or singular."""
-    l = prm[45]
-    stroke = prm[46]
-    cos_cone = prm[47]
-    C_drive = prm[48]
-    C_leg = prm[49]
-    C_tor = prm[50]
-    W = prm[51]
-    for r_ in range(6):
-        for c_ in range(6):
-            K[r_, c_] = 0.0
-    for i in range(3):
-        ex = px + prm[9 + 3 * i] - prm[3 * i]
-        ey = py + prm[10 + 3 * i] - prm[3 * i + 1]
-        ez = pz + prm[11 + 3 * i] - prm[3 * i + 2]
-        hx = prm[18 + 3 * i]
-        hy = prm[19 + 3 * i]
-        hz = prm[20 + 3 * i]
-        he = hx * ex + hy * ey + hz * ez
-        e2 = ex * ex + ey * ey + ez * ez
-        disc = he * he - e2 + l * l
-        if not disc >= 0.0:
-            return False
-        sq = math.sqrt(disc)
-        if he + sq > 0.0:
-            d = (e2 - l * l) / (he + sq)
-        else:
-            d = he - sq
-        kx = (ex - d * hx) / l
-        ky = (ey - d * hy) / l
-        kz = (ez - d * hz) / l
-        if limits:
-            ck = kx * prm[36 + 3 * i] + ky * prm[37 + 3 * i] + kz * prm[38 + 3 * i]
-            if abs(d) > stroke * (1 + 1e-12) or ck < cos_cone - 1e-12:
-                return False
-        kh = sq / l
-        s2x = prm[27 + 3 * i]
-        s2y = prm[28 + 3 * i]
-        s2z = prm[29 + 3 * i]
-        ks = kx * s2x + ky * s2y + kz * s2z
-        kr2 = 1.0 - ks * ks
-        if kh < 1e-12 or kr2 < 1e-24:
-            return False
-        kr = math.sqrt(kr2)
-        bx = prm[9 + 3 * i]
-        by = prm[10 + 3 * i]
-        bz = prm[11 + 3 * i]
-        row[0] = kx
-        row[1] = ky
-        row[2] = kz
-        row[3] = W * (by * kz - bz * ky)
-        row[4] = W * (bz * kx - bx * kz)
-        row[5] = W * (bx * ky - by * kx)
-        Ka = 1.0 / (kh * C_drive + C_leg) / (kh * kh)
-        # stored in reversed order (index 5 - j): the small rotational
-        # entries first, which the QL iteration of _sym_eig_minmax prefers
-        for r_ in range(6):
-            for c_ in range(r_, 6):
-                K[5 - c_, 5 - r_] += Ka * row[r_] * row[c_]
-        Kc = 1.0 / (C_tor * kr) / kr2
-        rx = kx - ks * s2x
-        ry = ky - ks * s2y
-        rz = kz - ks * s2z
-        K[2, 2] += Kc * rx * rx
-        K[1, 2] += Kc * rx * ry
-        K[0, 2] += Kc * rx * rz
-        K[1, 1] += Kc * ry * ry
-        K[0, 1] += Kc * ry * rz
-        K[0, 0] += Kc * rz * rz
-    for r_ in range(6):
-        for c_ in range(r_ + 1, 6):
-            K[c_, r_] = K[r_, c_]
-    return True
-
 
 if HAVE_NUMBA:
     _prange = _numba.prange
     _FM = {"contract"}
     _sym_eig_minmax = _numba.njit(cache=True, fastmath=_FM)(_sym_eig_minmax)
-    _assemble = _numba.njit(cache=True, fastmath=_FM)(_assemble)
     _assemble_F = _numba.njit(cache=True, fastmath=_FM)(_assemble_F)
     _inv3 = _numba.njit(cache=True, fastmath=_FM)(_inv3)
-    _sym3_ext = _numba.njit(cache=True, fastmath=_FM)(_sym3_ext)
     _mul3 = _numba.njit(cache=True, fastmath=_FM)(_mul3)
     _reduce_gen = _numba.njit(cache=True, fastmath=_FM)(_reduce_gen)
     _series_T = _numba.njit(cache=True, fastmath=_FM)(_series_T)
