@@ -10,6 +10,13 @@ Public API: :class:`Beam`, :class:`Joint`, :class:`Arm` (also
 Twists are (translation, rotation), wrenches (force, moment), about one
 reference point with base-frame axes; SI units.
 
+Symbols: any input may be a sympy expression and the result is then a sympy
+``Matrix`` (same code path).  Symbolic stiffnesses and section constants
+with numeric or rational geometry are quick; symbolic *angles* make every
+entry a trigonometric expression, and the exact 5x5/6x6 inverses of the
+passive limit then take minutes -- use numbers (or ``lambdify`` a closed form)
+for sweeps over poses.
+
 >>> import math
 >>> from stiffkit.spatial import Arm, Beam, Joint, Mechanism
 >>> beam = Beam(E=1.0, G=1.0, A=1.0, Iy=1.0, Iz=1.0, J=1.0)
