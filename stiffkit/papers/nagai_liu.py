@@ -50,6 +50,7 @@ __all__ = [
     "case_v_mechanism", "case_mechanism", "section_fit", "right_angle_structures",
     "matrix_scale_error", "fig5_mechanism_at", "comparison", "comparison_markdown",
     "LINK_SYMBOLS", "symbolic_links", "symbolic_joints", "symbolic_lengths", "to_paper_symbols",
+    "from_paper_symbols",
 ]
 
 #: Young's modulus of every link (Table I), Pa.
@@ -199,6 +200,15 @@ def _paper_map() -> dict:
     for a in ("11", "12", "13", "21", "22", "23"):
         sub[1 / SYMBOLS[f"K_J{a}"]] = sp.Symbol(f"C_J{a}", positive=True)
     return sub
+
+
+def from_paper_symbols(M: Any) -> sp.Matrix:
+    """The inverse of :func:`to_paper_symbols`: ``C_L11b -> L11**3/(3 E_11 I_11)``, ``C_J11 -> 1/K_J11``.
+
+    Use it to compare a printed equation with a derived one in terms of
+    ``L``, ``E``, ``A``, ``I`` and ``K``.
+    """
+    return sp.Matrix(M).xreplace({v: k for k, v in _paper_map().items()})
 
 
 def to_paper_symbols(M: Any) -> sp.Matrix:
