@@ -1,0 +1,17 @@
+"""``stiffkit report``: a stiffness report for an engineer's own mechanism.
+
+A short YAML description file (kinds ``planar``, ``spatial``, ``puu3``; format
+in :mod:`.schema` and the book page "Analyse your own mechanism") is
+validated, turned into a model of the engines, and analysed by executing a
+template notebook; the executed notebook and a self-contained HTML page are
+written.
+
+- :func:`run` -- the whole report (also ``stiffkit report FILE -o OUT.html``).
+- :func:`load` / :func:`loads` -- read and validate a description.
+- :func:`read_results` -- the numbers of an executed report.
+- :class:`DescriptionError` -- bad input, with the key path at fault.
+"""
+from .execute import ReportError, read_results, results_of, run
+from .schema import DescriptionError, load, loads
+
+__all__ = ["run", "load", "loads", "read_results", "results_of", "DescriptionError", "ReportError"]

@@ -1,0 +1,222 @@
+"""The analysis behind a report, per kind of mechanism (numbers only; no drawing).
+
+Every number comes from the engines (:mod:`stiffkit.planar`,
+:mod:`stiffkit.spatial`, :mod:`stiffkit.puu`, :mod:`stiffkit.indices`,
+:mod:`stiffkit.screws`); this module only arranges them.  The results are
+plain dicts of lists and floats (JSON-serialisable, NaN as ``None``), so that
+the executed report notebook can carry them as a machine-readable output.
+
+Conventions (book/conventions.md): planar displacement ``(x, y, theta)``, load
+``(f_x, f_y, m_z)``; spatial twist (translation, rotation), wrench (force,
+moment) about the reference point, base-frame axes; SI units.
+"""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from .. import assembly
+from ..errors import InvalidParameterError, SingularStiffnessError
+
+__all__ = ["LABELS", "stiffness_units", "compliance_units", "eigen", "deflections", "planar",
+           "spatial", "puu3", "global_indices", "jsonable", "eigenscrew_rows"]
+
+#: (load labels, load units, displacement labels, displacement units) per size
+LABELS = {
+    3: (["f_x", "f_y", "m_z"], ["N", "N", "N·m"], ["x", "y", "θ"], ["m", "m", "rad"]),
+    6: (["f_x", "f_y", "f_z", "m_x", "m_y", "m_z"], ["N"] * 3 + ["N·m"] * 3,
+        ["x", "y", "z", "θ_x", "θ_y", "θ_z"], ["m"] * 3 + ["rad"] * 3),
+}
+
+_KU = {("N", "m"): "N/m", ("N", "rad"): "N/rad", ("N·m", "m"): "N", ("N·m", "rad"): "N·m/rad"}
+_CU = {("m", "N"): "m/N", ("m", "N·m"): "1/N", ("rad", "N"): "rad/N", ("rad", "N·m"): "rad/(N·m)"}
+
+
+def stiffness_units(n: int) -> list[list[str]]:
+    """Unit of each entry ``K_ij`` = load_i / displacement_j."""
+    _, lu, _, du = LABELS[n]
+    return [[_KU[(lu[i], du[j])] for j in range(n)] for i in range(n)]
+
+
+def compliance_units(n: int) -> list[list[str]]:
+    """Unit of each entry ``C_ij`` = displacement_i / load_j."""
+    _, lu, _, du = LABELS[n]
+    return [[_CU[(du[i], lu[j])] for j in range(n)] for i in range(n)]
+
+
+def jsonable(x: Any) -> Any:
+    """Lists and floats (NaN/inf as None) from arrays, tuples and numpy scalars."""
+    if isinstance(x, dict):
+        return {str(k): jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [jsonable(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return jsonable(x.tolist())
+    if isinstance(x, (np.floating, float)):
+        x = float(x)
+        return x if math.isfinite(x) else None
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, np.bool_):
+        return bool(x)
+    return x
+
+
+def _rank_tol(K: np.ndarray) -> float:
+    return 1e-10 * float(np.max(np.abs(np.linalg.eigvalsh(K)))) if np.any(K) else 0.0
+
+
+def eigen(K: Any) -> dict:
+    """Eigenvalues (ascending) and unit eigenvectors (columns) of a symmetric stiffness.
+
+    The matrix mixes units (N/m, N/rad, N·m/rad), so its eigenvalues depend on
+    the unit of length; they are given in SI as the papers do.  The null
+    space (free motions) is the set of eigenvectors with eigenvalue below
+    ``1e-10`` of the largest.
+    """
+    K = np.asarray(K, float)
+    K = 0.5 * (K + K.T)
+    w, V = np.linalg.eigh(K)
+    big = np.argmax(np.abs(V), axis=0)
+    V = V * np.where(V[big, np.arange(len(w))] < 0, -1.0, 1.0) + 0.0
+    tol = _rank_tol(K)
+    free = [V[:, i].tolist() for i in range(len(w)) if abs(w[i]) <= tol]
+    return {"values": w.tolist(), "vectors": V.tolist(), "free_motions": free}
+
+
+def _compliance(K: np.ndarray, fn) -> tuple[np.ndarray | None, str]:
+    try:
+        return np.asarray(fn(), float), ""
+    except SingularStiffnessError as exc:
+        return None, exc.reason
+
+
+def deflections(K: np.ndarray, C: np.ndarray | None, loads: list[dict]) -> list[dict]:
+    """Deflection (twist) of the reference point under each load case: ``C w``.
+
+    For a singular ``K`` a load that does work on a free motion has no static
+    equilibrium (``twist`` None); a load that does not gets the minimum-norm
+    solution of ``K t = w`` (any free motion may be added to it).
+    """
+    out = []
+    for ld in loads:
+        w = np.asarray(ld["wrench"], float)
+        if C is not None:
+            out.append({"name": ld["name"], "wrench": w.tolist(), "twist": (C @ w).tolist(), "note": ""})
+            continue
+        t, *_ = np.linalg.lstsq(K, w, rcond=1e-10)
+        if np.linalg.norm(K @ t - w) > 1e-8 * max(np.linalg.norm(w), 1e-300):
+            out.append({"name": ld["name"], "wrench": w.tolist(), "twist": None,
+                        "note": "no static equilibrium: the load drives a free motion of the plate"})
+        else:
+            out.append({"name": ld["name"], "wrench": w.tolist(), "twist": t.tolist(),
+                        "note": "minimum-norm deflection; any free motion may be added"})
+    return out
+
+
+def planar(mech: Any, desc: dict) -> dict:
+    """Stiffness, compliance, eigen-analysis, compliance ellipse and deflections of a planar mechanism.
+
+    Returns
+    -------
+    dict
+        ``stiffness`` (3x3, N/m, N/rad, N, N·m/rad), ``compliance`` (3x3 or None
+        when singular, with ``singular`` the reason), ``eigen`` (of K),
+        ``translational_compliance`` (2x2 m/N, the compliance of P under pure
+        forces, or None), ``ellipse`` (semi-axes m/N, descending, and their
+        directions as columns), ``deflections``.
+    """
+    from ..plotting.planar import ellipse_axes
+    K = np.asarray(mech.stiffness(), float)
+    C, why = _compliance(K, mech.compliance)
+    try:
+        Ct = np.asarray(mech.translational_compliance(), float)
+        w, V = ellipse_axes(Ct)
+        ell = {"semi_axes": w.tolist(), "directions": V.tolist(),
+               "angle_deg": math.degrees(math.atan2(V[1, 0], V[0, 0]))}
+    except SingularStiffnessError:
+        Ct, ell = None, None
+    return {"kind": "planar", "point": list(map(float, mech.point)), "stiffness": K.tolist(),
+            "compliance": None if C is None else C.tolist(), "singular": why, "eigen": eigen(K),
+            "translational_compliance": None if Ct is None else Ct.tolist(), "ellipse": ell,
+            "deflections": deflections(K, C, desc["loads"])}
+
+
+def eigenscrew_rows(K: Any) -> dict | None:
+    """The eigenscrew springs of a positive-definite 6x6 stiffness (Li & Xu eqs. (24)-(28)), or None."""
+    from ..screws import eigenscrews
+    try:
+        es = eigenscrews(K)
+    except (SingularStiffnessError, InvalidParameterError):
+        return None
+    return {"eigenstiffness": es.eigenstiffness.tolist(), "pitch": es.pitch.tolist(),
+            "spring_constant": es.spring_constant.tolist(), "direction": es.direction.tolist(),
+            "point": es.point.tolist()}
+
+
+def spatial(mech: Any, desc: dict) -> dict:
+    """Stiffness, compliance, eigen-analysis, eigenscrew springs and deflections of a spatial mechanism."""
+    K = np.asarray(mech.stiffness(), float)
+    C, why = _compliance(K, mech.compliance)
+    return {"kind": "spatial", "point": np.asarray(mech.point, float).tolist(), "stiffness": K.tolist(),
+            "compliance": None if C is None else C.tolist(), "singular": why, "eigen": eigen(K),
+            "eigenscrews": eigenscrew_rows(K), "deflections": deflections(K, C, desc["loads"])}
+
+
+def global_indices(model: Any, edge: float, step: float, variant: str = "K",
+                   progress: Any = None) -> dict:
+    """Global minimum and maximum stiffness over the usable cube, slice by slice.
+
+    The same numbers as :func:`stiffkit.indices.global_extremes` (min of the
+    minimum eigenvalues, max of the maximum ones over the reachable poses of
+    the cube of edge ``edge`` centred at home, sampled every ``step``); the
+    cube is walked one z-slice at a time so that ``progress`` (a callable
+    wrapping an iterable, e.g. ``tqdm``) can show how far it got.
+    """
+    from ..indices import extremes
+    cube = model.usable_cube(edge, step)
+    n = cube.shape[2]
+    lo, hi, count = math.inf, -math.inf, 0
+    slices = range(n) if progress is None else progress(range(n), total=n, desc="usable workspace")
+    for k in slices:
+        E = extremes(model, cube[:, :, k].reshape(-1, 3), variant)
+        ok = ~np.isnan(E[:, 0])
+        count += int(ok.sum())
+        if ok.any():
+            lo = min(lo, float(np.nanmin(E[:, 0])))
+            hi = max(hi, float(np.nanmax(E[:, 1])))
+    return {"edge": edge, "step": step, "variant": variant, "points": int(cube[..., 0].size),
+            "reachable": count, "min": lo if count else None, "max": hi if count else None}
+
+
+def puu3(model: Any, desc: dict, progress: Any = None) -> dict:
+    """Per pose: K, compliance, eigen-analysis, eigenscrews, deflections; the maps and global indices."""
+    from ..indices import eigen_map
+    from .build import puu_poses
+    poses = []
+    for p in puu_poses(model, desc):
+        K = np.asarray(model.stiffness(p), float)
+        C, why = _compliance(K, lambda: assembly.invert(K, "stiffness of PUU3"))
+        poses.append({"pose": p.tolist(), "d": model.ik(p).tolist(), "stiffness": K.tolist(),
+                      "compliance": None if C is None else C.tolist(), "singular": why,
+                      "eigen": eigen(K), "extremes": model.eigen_extremes(p).tolist(),
+                      "eigenscrews": eigenscrew_rows(K), "deflections": deflections(K, C, desc["loads"])})
+    out = {"kind": "puu3", "home": model.home().tolist(), "poses": poses, "map": None, "workspace": None}
+    if desc["map"] is not None:
+        g = desc["map"]
+        z = float(model.home()[2]) if g["z"] == "home" else float(g["z"])
+        variant = desc["workspace"]["variant"] if desc["workspace"] else "K"
+        m = eigen_map(model, z, g["half"], g["n"], variant)
+        out["map"] = {"z": z, "half": g["half"], "n": g["n"], "variant": variant,
+                      "x": m["X"][:, 0].tolist(), "y": m["Y"][0].tolist(),
+                      "min": m["min"].tolist(), "max": m["max"].tolist(),
+                      "range_min": [float(np.nanmin(m["min"])), float(np.nanmax(m["min"]))]
+                      if np.isfinite(m["min"]).any() else None,
+                      "range_max": [float(np.nanmin(m["max"])), float(np.nanmax(m["max"]))]
+                      if np.isfinite(m["max"]).any() else None}
+    if desc["workspace"] is not None:
+        w = desc["workspace"]
+        out["workspace"] = global_indices(model, w["edge"], w["step"], w["variant"], progress)
+    return out

@@ -1,0 +1,330 @@
+"""What the report notebook shows: plain-HTML tables (no MathJax), figures, progress.
+
+The tables are HTML strings (every user-supplied text escaped) wrapped in
+``IPython.display.HTML`` by :func:`show`; numbers are printed with 5
+significant digits and their unit in every cell.
+"""
+from __future__ import annotations
+
+import datetime
+import html
+import json
+import platform
+import sys
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+from .analysis import LABELS, compliance_units, stiffness_units
+
+__all__ = ["fmt", "matrix_html", "vector_table", "kv_table", "show", "progress", "PROTOCOL_PREFIX",
+           "set_protocol", "header_html", "footer_html", "eigen_html", "deflection_html",
+           "eigenscrew_html", "show_results", "singular_html", "ellipse_html", "draw_planar",
+           "draw_planar_ellipse", "draw_spatial", "draw_springs", "puu_parameters_html", "draw_puu",
+           "show_puu_poses", "draw_puu_maps", "global_html"]
+
+#: prefix of the progress lines the executor turns into a terminal progress bar
+PROTOCOL_PREFIX = "\x1bstiffkit-progress "
+_PROTOCOL = {"on": False}
+
+
+def set_protocol(on: bool) -> None:
+    """Report progress as protocol lines for :mod:`.execute` (True) or as a tqdm bar (False)."""
+    _PROTOCOL["on"] = bool(on)
+
+
+def progress(iterable: Iterable, total: int | None = None, desc: str = "") -> Iterable:
+    """Wrap a long loop: a tqdm bar in Jupyter, or the terminal bar of ``stiffkit report``."""
+    if not _PROTOCOL["on"]:
+        from tqdm.auto import tqdm
+        yield from tqdm(iterable, total=total, desc=desc, leave=False)
+        return
+    total = len(iterable) if total is None else total
+
+    def say(n):
+        sys.stderr.write(PROTOCOL_PREFIX + json.dumps({"desc": desc, "n": n, "total": total}) + "\n")
+        sys.stderr.flush()
+    say(0)
+    for i, item in enumerate(iterable, 1):
+        yield item
+        say(i)
+
+
+def fmt(x: Any, unit: str = "") -> str:
+    if x is None or (isinstance(x, float) and not np.isfinite(x)):
+        return "—"
+    s = f"{float(x):.5g}"
+    if "e" in s:
+        m, e = s.split("e")
+        s = f"{m}×10<sup>{int(e)}</sup>"
+    return f"{s} {html.escape(unit)}".strip()
+
+
+def _e(s: Any) -> str:
+    return html.escape(str(s))
+
+
+def _table(head: Sequence[str], rows: Iterable[Sequence[str]], caption: str = "", cls: str = "") -> str:
+    out = [f'<table class="sk-table {cls}">']
+    if caption:
+        out.append(f"<caption>{caption}</caption>")
+    if any(head):
+        out.append("<thead><tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr></thead>")
+    out.append("<tbody>")
+    for r in rows:
+        out.append("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>")
+    out.append("</tbody></table>")
+    return "".join(out)
+
+
+def matrix_html(M: Any, which: str = "stiffness", caption: str = "") -> str:
+    """A stiffness (rows: loads, columns: displacements) or compliance matrix with the unit of every entry."""
+    if M is None:
+        return f"<p><em>{_e(caption)}: does not exist (the stiffness is singular).</em></p>"
+    A = np.asarray(M, float)
+    n = A.shape[0]
+    ll, lu, dl, du = LABELS[n]
+    if which == "stiffness":
+        units, rl, cl = stiffness_units(n), [f"{a} ({b})" for a, b in zip(ll, lu)], \
+            [f"{a} ({b})" for a, b in zip(dl, du)]
+    else:
+        units, rl, cl = compliance_units(n), [f"{a} ({b})" for a, b in zip(dl, du)], \
+            [f"{a} ({b})" for a, b in zip(ll, lu)]
+    rows = [[f"<b>{_e(rl[i])}</b>"] + [fmt(A[i, j], units[i][j]) for j in range(n)] for i in range(n)]
+    return _table([""] + [_e(c) for c in cl], rows, _e(caption), "sk-matrix")
+
+
+def vector_table(head: Sequence[str], rows: Iterable[Sequence[Any]], caption: str = "") -> str:
+    return _table([_e(h) for h in head], ([c if isinstance(c, str) else fmt(c) for c in r] for r in rows),
+                  _e(caption))
+
+
+def kv_table(pairs: Iterable[tuple[str, Any]], caption: str = "") -> str:
+    return _table(["", ""], ([f"<b>{_e(k)}</b>", _e(v)] for k, v in pairs), _e(caption), "sk-kv")
+
+
+def show(html_text: str) -> None:
+    """Display an HTML string in the notebook."""
+    from IPython.display import HTML, display
+    display(HTML(html_text))
+
+
+def header_html(desc: dict, source: str, sha256: str) -> str:
+    rows = [("mechanism", desc["name"]), ("kind", desc["kind"]), ("description file", source),
+            ("sha256 of the file", sha256)]
+    body = f"<p>{_e(desc['description'])}</p>" if desc.get("description") else ""
+    return body + kv_table(rows)
+
+
+def footer_html(source: str, sha256: str) -> str:
+    import matplotlib
+    import scipy
+    from .. import __version__
+    now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    return (f'<footer class="sk-footer">Report by stiffkit {_e(__version__)} '
+            f"(Python {_e(platform.python_version())}, numpy {_e(np.__version__)}, "
+            f"scipy {_e(scipy.__version__)}, matplotlib {_e(matplotlib.__version__)}) on {_e(now)} "
+            f"from <code>{_e(source)}</code>, sha256 <code>{_e(sha256)}</code>.</footer>")
+
+
+def eigen_html(eig: dict, n: int, caption: str = "Eigenvalues and eigenvectors of K (SI units)") -> str:
+    _, _, dl, du = LABELS[n]
+    V = np.asarray(eig["vectors"])
+    head = ["", "eigenvalue"] + [f"{a} ({b})" for a, b in zip(dl, du)]
+    rows = [[f"<b>{i + 1}</b>", fmt(eig["values"][i])] + [fmt(V[j, i]) for j in range(n)] for i in range(n)]
+    return _table([_e(h) for h in head], rows, _e(caption))
+
+
+def deflection_html(defl: list[dict], n: int, caption: str = "Deflections of the reference point") -> str:
+    if not defl:
+        return "<p><em>No load cases given (key <code>loads</code>).</em></p>"
+    ll, lu, dl, du = LABELS[n]
+    head = ["load case"] + [f"{a} ({b})" for a, b in zip(ll, lu)] + [f"{a} ({b})" for a, b in zip(dl, du)] + ["note"]
+    rows = []
+    for d in defl:
+        t = d["twist"] if d["twist"] is not None else [None] * n
+        rows.append([_e(d["name"])] + [fmt(v) for v in d["wrench"]] + [fmt(v) for v in t] + [_e(d["note"])])
+    return _table([_e(h) for h in head], rows, _e(caption))
+
+
+def eigenscrew_html(es: dict | None) -> str:
+    if es is None:
+        return "<p><em>No eigenscrew decomposition: the stiffness is not positive definite.</em></p>"
+    head = ["spring", "eigenstiffness λ (N)", "pitch h (m)", "spring constant k (N/m)", "axis direction n",
+            "nearest point r (m)"]
+    rows = []
+    for i in range(6):
+        n = ", ".join(f"{v:+.4f}" for v in es["direction"][i])
+        r = ", ".join(f"{v:+.4g}" for v in es["point"][i])
+        rows.append([f"s{i + 1}", fmt(es["eigenstiffness"][i]), fmt(es["pitch"][i]),
+                     fmt(es["spring_constant"][i]), f"({n})", f"({r})"])
+    return _table([_e(h) for h in head], rows, "Eigenscrew springs (Li &amp; Xu eqs. (24)-(28))")
+
+
+def show_results(results: dict) -> None:
+    """Attach the results as a JSON output (read back by :func:`stiffkit.report.read_results`)."""
+    from IPython.display import display
+    from .analysis import jsonable
+    display({"application/json": jsonable(results), "text/plain": "(machine-readable results)"},
+            raw=True, metadata={"application/json": {"stiffkit-report-results": True}})
+
+
+# ----------------------------------------------------------------------------- kind-specific pieces
+def singular_html(res: dict) -> str:
+    """A note on the free motions when the stiffness is singular (empty otherwise)."""
+    if res.get("compliance") is not None:
+        return ""
+    n = len(res["stiffness"])
+    _, _, dl, du = LABELS[n]
+    rows = [[f"{i + 1}"] + [fmt(v) for v in f] for i, f in enumerate(res["eigen"]["free_motions"])]
+    return (f"<p><b>The stiffness is singular</b> ({_e(res.get('singular', ''))}): the plate can move "
+            "freely along the directions below (unit eigenvectors of K with eigenvalue 0), so there is no "
+            "compliance matrix.</p>"
+            + _table(["free motion"] + [_e(f"{a} ({b})") for a, b in zip(dl, du)], rows))
+
+
+def ellipse_html(res: dict) -> str:
+    e = res.get("ellipse")
+    if e is None:
+        return "<p><em>No compliance ellipse: a pure force at P meets no stiffness in some direction.</em></p>"
+    V = np.asarray(e["directions"])
+    rows = [[name, fmt(e["semi_axes"][i], "m/N"), fmt(1.0 / e["semi_axes"][i], "N/m"),
+             f"({V[0, i]:+.4f}, {V[1, i]:+.4f})"] for i, name in enumerate(("major", "minor"))]
+    return _table(["axis", "compliance (semi-axis)", "stiffness under a pure force", "direction (x, y)"], rows,
+                  f"Compliance ellipse of P: major axis at {e['angle_deg']:.4g}° from x")
+
+
+def draw_planar(model: Any):
+    import matplotlib.pyplot as plt
+    from ..plotting.planar import draw_mechanism
+    fig, ax = plt.subplots(figsize=(6.5, 5))
+    draw_mechanism(model, ax)
+    ax.set_title("The mechanism (base frame)")
+    return ax
+
+
+def draw_planar_ellipse(model: Any, res: dict):
+    import matplotlib.pyplot as plt
+    from ..plotting.planar import draw_compliance_ellipse, draw_ellipses, draw_mechanism
+    e = res.get("ellipse")
+    if e is None:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        draw_mechanism(model, ax, frames=False)
+        ax.set_title("no compliance ellipse (free translation of P)")
+        return fig
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.6), layout="constrained")
+    draw_mechanism(model, a1, frames=False, labels=False)
+    P = np.asarray(res["point"], float)
+    size = model.size() or 1.0
+    scale = 0.3 * size / e["semi_axes"][0]
+    draw_compliance_ellipse(res["translational_compliance"], P, scale, a1, ec="tab:purple",
+                            label=f"deflection of P under {scale:.3g} N (true scale)")
+    a1.legend(fontsize=7, loc="best")
+    a1.set_title("compliance ellipse at P")
+    unit = 10.0 ** np.floor(np.log10(e["semi_axes"][0]))
+    draw_ellipses({"P": res["translational_compliance"]}, a2, unit=unit)
+    a2.set_title("compliance ellipse (deflection per N)")
+    return fig
+
+
+def draw_spatial(model: Any):
+    import matplotlib.pyplot as plt
+    from ..plotting.spatial import draw_mechanism_3d
+    fig = plt.figure(figsize=(8, 5.5))
+    ax = fig.add_subplot(projection="3d")
+    pts = np.concatenate([np.array([np.asarray(p, float) for p in a.points]) for a in model.arms])
+    span = float(np.ptp(pts, axis=0).max()) or 1.0
+    draw_mechanism_3d(model, ax, axis_length=0.08 * span, title="The mechanism (base frame)")
+    return ax
+
+
+def draw_springs(K: Any, origin: Any):
+    import matplotlib.pyplot as plt
+    from ..plotting.screws import draw_screw_springs
+    from .analysis import eigenscrew_rows
+    if eigenscrew_rows(K) is None:
+        return None
+    fig = plt.figure(figsize=(9, 5.4))
+    ax = fig.add_subplot(projection="3d")
+    draw_screw_springs(np.asarray(K, float), origin=np.asarray(origin, float), ax=ax,
+                       title="Eigenscrew springs about the reference point")
+    return ax
+
+
+def puu_parameters_html(desc: dict) -> str:
+    import math
+    p = desc["parameters"]
+    deg = {"alpha", "theta", "cone"}
+    rows = []
+    for k, v in p.items():
+        if k in deg:
+            rows.append((k, f"{math.degrees(v):.6g} deg"))
+        elif isinstance(v, str):
+            rows.append((k, v))
+        else:
+            rows.append((k, f"{v:.6g}"))
+    return kv_table(rows, "PUU3 parameters (SI; angles in degrees)")
+
+
+def draw_puu(model: Any, desc: dict):
+    import matplotlib.pyplot as plt
+    from ..plotting.puu import draw_machine
+    from .build import puu_poses
+    P = puu_poses(model, desc)[:4]
+    fig = plt.figure(figsize=(5.2 * len(P), 5), layout="constrained")
+    for i, p in enumerate(P):
+        ax = fig.add_subplot(1, len(P), i + 1, projection="3d")
+        draw_machine(model, p, ax=ax)
+    return fig
+
+
+def show_puu_poses(res: dict) -> None:
+    for i, r in enumerate(res["poses"]):
+        p = np.asarray(r["pose"]) * 1e3
+        show(f"<h3>Pose {i + 1}: P = ({p[0]:.4g}, {p[1]:.4g}, {p[2]:.4g}) mm</h3>"
+             + vector_table(["", "d_1 (m)", "d_2 (m)", "d_3 (m)"], [["actuator displacements"] + r["d"]]))
+        show(matrix_html(r["stiffness"], "stiffness", f"Stiffness K at pose {i + 1}"))
+        show(matrix_html(r["compliance"], "compliance", f"Compliance C = K⁻¹ at pose {i + 1}"))
+        show(singular_html(r))
+        show(eigen_html(r["eigen"], 6, f"Eigenvalues and eigenvectors of K at pose {i + 1} (SI units)"))
+        show(eigenscrew_html(r["eigenscrews"]))
+        show(deflection_html(r["deflections"], 6, f"Deflections of P at pose {i + 1}"))
+
+
+def draw_puu_maps(res: dict):
+    import matplotlib.pyplot as plt
+    m = res.get("map")
+    if m is None:
+        show("<p><em>No map asked for (<code>map: false</code>).</em></p>")
+        return None
+    X, Y = np.meshgrid(np.asarray(m["x"]), np.asarray(m["y"]), indexing="ij")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), layout="constrained")
+    for ax, key, name in zip(axes, ("min", "max"), ("minimum", "maximum")):
+        V = np.asarray(m[key], dtype=float)
+        if not np.isfinite(V).any():
+            ax.set_title(f"{name}: no reachable pose at z = {m['z'] * 1e3:.4g} mm")
+            continue
+        s = 10.0 ** np.floor(np.log10(np.nanmax(np.abs(V))))
+        cs = ax.contourf(X * 1e3, Y * 1e3, V / s, levels=15, cmap="viridis")
+        fig.colorbar(cs, ax=ax, label=f"{name} eigenvalue of {m['variant']} (×{s:.0e}, SI)")
+        ax.set_aspect("equal")
+        ax.set(xlabel="x (mm)", ylabel="y (mm)", title=f"{name} stiffness, z = {m['z'] * 1e3:.4g} mm")
+    show(vector_table(["", "lowest", "highest"],
+                      [["minimum eigenvalue over the section"] + list(m["range_min"] or [None, None]),
+                       ["maximum eigenvalue over the section"] + list(m["range_max"] or [None, None])],
+                      f"Map ({m['n']}×{m['n']} poses, half width {m['half'] * 1e3:.4g} mm)"))
+    return fig
+
+
+def global_html(res: dict) -> str:
+    w = res.get("workspace")
+    if w is None:
+        return "<p><em>No usable workspace asked for (<code>workspace: false</code>).</em></p>"
+    n = round(w["edge"] / w["step"]) + 1
+    rows = [("usable cube", f"edge {w['edge'] * 1e3:.4g} mm centred at home, step {w['step'] * 1e3:.4g} mm "
+                            f"({n}³ = {w['points']} poses)"),
+            ("reachable poses", f"{w['reachable']} of {w['points']}"),
+            ("matrix", w["variant"]),
+            ("global minimum stiffness", fmt(w["min"]).replace("<sup>", "^").replace("</sup>", "")),
+            ("global maximum stiffness", fmt(w["max"]).replace("<sup>", "^").replace("</sup>", ""))]
+    return kv_table(rows, "Global indices (SI units)")

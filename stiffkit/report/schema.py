@@ -1,0 +1,517 @@
+"""The description file of ``stiffkit report``: reading, validation, normalisation.
+
+:func:`load` reads a YAML file and returns the *normalised description*: a
+plain, JSON-serialisable dict in SI units with every default filled in, which
+is what the report notebook receives as its parameter.  Any problem raises
+:class:`DescriptionError` with one message that names the key path
+(``arms[1].links[0].height``).
+
+The format (every key, type, unit and default) is documented in the book page
+"Analyse your own mechanism" (``notebooks/08-own-mechanism.ipynb``) and in
+:data:`FORMAT`, which that page prints.
+"""
+from __future__ import annotations
+
+import math
+from typing import Any, Callable
+
+import yaml
+
+from .units import DIMENSIONS, UnitError, parse_quantity
+
+__all__ = ["DescriptionError", "load", "loads", "validate", "KINDS", "FORMAT_VERSION", "FORMAT"]
+
+KINDS = ("planar", "spatial", "puu3")
+FORMAT_VERSION = 1
+
+
+class DescriptionError(ValueError):
+    """A description file that cannot be analysed; ``str()`` is the one-line message.
+
+    Attributes
+    ----------
+    path : str
+        Key path at fault (``""`` for the whole file), e.g. ``arms[1].links[0].height``.
+    reason : str
+        What is wrong.
+    line, column : int or None
+        1-based position for YAML syntax errors.
+    """
+
+    def __init__(self, path: str, reason: str, line: int | None = None, column: int | None = None):
+        self.path, self.reason, self.line, self.column = path, reason, line, column
+        where = f"line {line}, column {column}: " if line is not None else ""
+        key = f"{path}: " if path else ""
+        super().__init__(f"{where}{key}{reason}")
+
+
+def _show(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _join(path: str, key: Any) -> str:
+    if isinstance(key, int):
+        return f"{path}[{key}]"
+    return f"{path}.{key}" if path else str(key)
+
+
+# ----------------------------------------------------------------------------- primitives
+_TYPE_WORD = {"length": "a length", "area": "an area", "second_moment": "a second moment of area",
+              "pressure": "a pressure", "force": "a force", "moment": "a moment", "angle": "an angle",
+              "dimensionless": "a number", "rot_stiffness": "a stiffness", "lin_stiffness": "a stiffness"}
+
+
+def quantity(path: str, value: Any, kind: str, *, positive: bool = False,
+             nonnegative: bool = False) -> float:
+    """One number in SI from a number or a ``"<number> <unit>"`` string."""
+    si = DIMENSIONS[kind][1]
+    try:
+        x = parse_quantity(value, kind)
+    except TypeError:
+        raise DescriptionError(path, f"must be {_TYPE_WORD[kind]} (a number in {si} or a string such as "
+                                     f"'{_EXAMPLE[kind]}'), not {_typename(value)} {_show(value)}") from None
+    except UnitError as exc:
+        raise DescriptionError(path, f"{exc} (got {_show(value)})") from None
+    if math.isnan(x) or math.isinf(x):
+        raise DescriptionError(path, f"must be finite (got {_show(value)})")
+    if positive and not x > 0:
+        raise DescriptionError(path, f"must be > 0 (got {_show(value)})")
+    if nonnegative and x < 0:
+        raise DescriptionError(path, f"must be >= 0 (got {_show(value)})")
+    return x
+
+
+_EXAMPLE = {"length": "16 mm", "area": "2.01e-4 m^2", "second_moment": "3.22e-9 m^4", "pressure": "200 GPa",
+            "force": "10 N", "moment": "2 N*m", "angle": "45 deg", "dimensionless": "0.25",
+            "rot_stiffness": "1e4 N*m/rad", "lin_stiffness": "1e6 N/m"}
+
+
+def _typename(value: Any) -> str:
+    return {dict: "a mapping", list: "a list", str: "the string", bool: "the boolean",
+            type(None): "an empty value"}.get(type(value), f"a {type(value).__name__}")
+
+
+def mapping(path: str, value: Any, required: tuple[str, ...], optional: tuple[str, ...]) -> dict:
+    """Check that ``value`` is a mapping with exactly the allowed keys."""
+    if not isinstance(value, dict):
+        raise DescriptionError(path or "(file)", f"must be a mapping (key: value lines), not "
+                                                 f"{_typename(value)} {_show(value)}")
+    allowed = required + optional
+    for k in value:
+        if not isinstance(k, str):
+            raise DescriptionError(_join(path, str(k)), "keys must be strings")
+        if k not in allowed:
+            hint = _close(k, allowed)
+            raise DescriptionError(_join(path, k), f"unknown key{hint}; allowed here: {', '.join(allowed)}")
+    for k in required:
+        if k not in value:
+            raise DescriptionError(_join(path, k), "missing (required)")
+    return value
+
+
+def _close(key: str, allowed: tuple[str, ...]) -> str:
+    import difflib
+    near = difflib.get_close_matches(key, allowed, n=1)
+    return f" (did you mean '{near[0]}'?)" if near else ""
+
+
+def sequence(path: str, value: Any, length: int | None = None, *, min_length: int = 0) -> list:
+    if not isinstance(value, list):
+        raise DescriptionError(path, f"must be a list, not {_typename(value)} {_show(value)}")
+    if length is not None and len(value) != length:
+        raise DescriptionError(path, f"must hold {length} entries, not {len(value)} ({_show(value)})")
+    if len(value) < min_length:
+        raise DescriptionError(path, f"must hold at least {min_length} entr{'y' if min_length == 1 else 'ies'}")
+    return value
+
+
+def vector(path: str, value: Any, n: int, kind: str) -> list[float]:
+    sequence(path, value, n)
+    return [quantity(_join(path, i), v, kind) for i, v in enumerate(value)]
+
+
+def text(path: str, value: Any) -> str:
+    if not isinstance(value, str):
+        raise DescriptionError(path, f"must be a string, not {_typename(value)} {_show(value)}")
+    return value
+
+
+def choice(path: str, value: Any, options: tuple[str, ...]) -> str:
+    if not isinstance(value, str) or value not in options:
+        raise DescriptionError(path, f"must be one of {', '.join(options)} (got {_show(value)})")
+    return value
+
+
+def integer(path: str, value: Any, low: int, high: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise DescriptionError(path, f"must be a whole number, not {_typename(value)} {_show(value)}")
+    if not low <= value <= high:
+        raise DescriptionError(path, f"must be between {low} and {high} (got {value})")
+    return value
+
+
+def joint_stiffness(path: str, value: Any, kind: str) -> float | str:
+    """``"passive"`` (also 0), ``"rigid"`` (also ``.inf``) or a stiffness > 0."""
+    if isinstance(value, str) and value.strip() in ("passive", "rigid"):
+        return value.strip()
+    if isinstance(value, float) and math.isinf(value) and value > 0:
+        return "rigid"
+    x = quantity(path, value, kind, nonnegative=True) if not isinstance(value, (dict, list)) else None
+    if x is None:
+        raise DescriptionError(path, f"must be 'passive', 'rigid' or a stiffness, not {_typename(value)}")
+    return "passive" if x == 0 else x
+
+
+# ----------------------------------------------------------------------------- sections
+def _planar_section(path: str, value: Any) -> dict:
+    v = mapping(path, value, ("E",), ("height", "width", "A", "I"))
+    E = quantity(_join(path, "E"), v["E"], "pressure", positive=True)
+    rect, gen = [k for k in ("height", "width") if k in v], [k for k in ("A", "I") if k in v]
+    if rect and gen:
+        raise DescriptionError(_join(path, gen[0]), "give either height and width (rectangle) or A and I, not both")
+    if len(rect) == 2:
+        return {"E": E, "height": quantity(_join(path, "height"), v["height"], "length", positive=True),
+                "width": quantity(_join(path, "width"), v["width"], "length", positive=True)}
+    if len(gen) == 2:
+        return {"E": E, "A": quantity(_join(path, "A"), v["A"], "area", positive=True),
+                "I": quantity(_join(path, "I"), v["I"], "second_moment", positive=True)}
+    missing = ({"height", "width"} - set(rect)) if rect else ({"A", "I"} - set(gen)) if gen else {"height"}
+    key = sorted(missing)[0]
+    raise DescriptionError(_join(path, key), "missing (a section needs E and either height and width, or A and I)")
+
+
+def _spatial_section(path: str, value: Any) -> dict:
+    v = mapping(path, value, ("E", "G"), ("diameter", "A", "Iy", "Iz", "J", "y_axis"))
+    out = {"E": quantity(_join(path, "E"), v["E"], "pressure", positive=True),
+           "G": quantity(_join(path, "G"), v["G"], "pressure", positive=True)}
+    general = [k for k in ("A", "Iy", "Iz", "J") if k in v]
+    if "diameter" in v:
+        if general or "y_axis" in v:
+            raise DescriptionError(_join(path, (general or ["y_axis"])[0]),
+                                   "give either diameter (round section) or A, Iy, Iz, J, not both")
+        out["diameter"] = quantity(_join(path, "diameter"), v["diameter"], "length", positive=True)
+        return out
+    for k in ("A", "Iy", "Iz", "J"):
+        if k not in v:
+            raise DescriptionError(_join(path, k), "missing (a section needs E, G and either diameter, "
+                                                   "or A, Iy, Iz and J)")
+        out[k] = quantity(_join(path, k), v[k], "area" if k == "A" else "second_moment", positive=True)
+    if "y_axis" in v:
+        y = vector(_join(path, "y_axis"), v["y_axis"], 3, "dimensionless")
+        if not any(y):
+            raise DescriptionError(_join(path, "y_axis"), "must not be the zero vector")
+        out["y_axis"] = y
+    elif not math.isclose(out["Iy"], out["Iz"], rel_tol=1e-12):
+        raise DescriptionError(_join(path, "y_axis"), "missing: required when Iy != Iz (the section's "
+                                                      "principal y direction, base frame)")
+    return out
+
+
+def _link(path: str, value: Any, sections: dict, section_fn: Callable) -> dict | None:
+    if value == "rigid" or value is None:
+        return None
+    if isinstance(value, str):
+        raise DescriptionError(path, f"must be 'rigid', a mapping 'section: NAME' or a section mapping "
+                                     f"(got {_show(value)})")
+    if isinstance(value, dict) and "section" in value:
+        mapping(path, value, ("section",), ())
+        name = value["section"]
+        if not isinstance(name, str) or name not in sections:
+            known = ", ".join(sections) or "none defined"
+            raise DescriptionError(_join(path, "section"), f"unknown section {_show(name)} (sections: {known})")
+        return dict(sections[name], name=name)
+    return section_fn(path, value)
+
+
+# ----------------------------------------------------------------------------- kinds
+_COMMON = ("kind", "stiffkit", "name", "description")
+
+
+def _loads(path: str, value: Any, dim: int) -> list[dict]:
+    out = []
+    for i, ld in enumerate(sequence(path, value)):
+        p = _join(path, i)
+        v = mapping(p, ld, (), ("name", "force", "moment"))
+        if "force" not in v and "moment" not in v:
+            raise DescriptionError(_join(p, "force"), "missing (a load needs a force, a moment or both)")
+        name = text(_join(p, "name"), v["name"]) if "name" in v else f"load {i + 1}"
+        if dim == 2:
+            f = vector(_join(p, "force"), v.get("force", [0, 0]), 2, "force")
+            m = [quantity(_join(p, "moment"), v.get("moment", 0), "moment")]
+        else:
+            f = vector(_join(p, "force"), v.get("force", [0, 0, 0]), 3, "force")
+            m = vector(_join(p, "moment"), v.get("moment", [0, 0, 0]), 3, "moment")
+        out.append({"name": name, "wrench": f + m})
+    return out
+
+
+def _header(doc: dict) -> dict:
+    out = {"kind": doc["kind"], "stiffkit": FORMAT_VERSION}
+    if "stiffkit" in doc:
+        out["stiffkit"] = integer("stiffkit", doc["stiffkit"], FORMAT_VERSION, FORMAT_VERSION)
+    out["name"] = text("name", doc["name"]) if "name" in doc else f"{doc['kind']} mechanism"
+    out["description"] = text("description", doc["description"]) if "description" in doc else ""
+    return out
+
+
+def _arms(doc: dict, dim: int, section_fn: Callable) -> tuple[dict, list[dict]]:
+    sections = {}
+    if "sections" in doc:
+        sec = doc["sections"]
+        if not isinstance(sec, dict):
+            raise DescriptionError("sections", f"must be a mapping NAME: section, not {_typename(sec)}")
+        for name, s in sec.items():
+            sections[str(name)] = section_fn(_join("sections", str(name)), s)
+    arms = []
+    for i, arm in enumerate(sequence("arms", doc["arms"], min_length=1)):
+        p = _join("arms", i)
+        v = mapping(p, arm, ("points", "joints", "links"), ())
+        pts = [vector(_join(_join(p, "points"), j), q, dim, "length")
+               for j, q in enumerate(sequence(_join(p, "points"), v["points"], min_length=1))]
+        m = len(pts)
+        jts_in = sequence(_join(p, "joints"), v["joints"])
+        if len(jts_in) != m:
+            raise DescriptionError(_join(p, "joints"), f"must hold one joint per point: {m} points, "
+                                                       f"{len(jts_in)} joints")
+        lks_in = sequence(_join(p, "links"), v["links"])
+        if len(lks_in) != m - 1:
+            raise DescriptionError(_join(p, "links"), f"must hold one link between consecutive points: "
+                                                      f"{m} points need {m - 1} links, not {len(lks_in)}")
+        if dim == 2:
+            jts = [joint_stiffness(_join(_join(p, "joints"), j), k, "rot_stiffness") for j, k in enumerate(jts_in)]
+        else:
+            jts = []
+            for j, jt in enumerate(jts_in):
+                q = _join(_join(p, "joints"), j)
+                jv = mapping(q, jt, ("type", "axis", "stiffness"), ())
+                typ = choice(_join(q, "type"), jv["type"], ("R", "P"))
+                axis = vector(_join(q, "axis"), jv["axis"], 3, "dimensionless")
+                if not any(axis):
+                    raise DescriptionError(_join(q, "axis"), "must not be the zero vector")
+                k = joint_stiffness(_join(q, "stiffness"), jv["stiffness"],
+                                    "rot_stiffness" if typ == "R" else "lin_stiffness")
+                jts.append({"type": typ, "axis": axis, "stiffness": k})
+        lks = [_link(_join(_join(p, "links"), j), b, sections, section_fn) for j, b in enumerate(lks_in)]
+        arms.append({"points": pts, "joints": jts, "links": lks})
+    return sections, arms
+
+
+def _planar(doc: dict) -> dict:
+    mapping("", doc, ("kind", "arms"), _COMMON[1:] + ("sections", "point", "loads"))
+    out = _header(doc)
+    out["sections"], out["arms"] = _arms(doc, 2, _planar_section)
+    out["point"] = vector("point", doc["point"], 2, "length") if "point" in doc else list(out["arms"][0]["points"][-1])
+    out["loads"] = _loads("loads", doc["loads"], 2) if "loads" in doc else []
+    return out
+
+
+def _spatial(doc: dict) -> dict:
+    mapping("", doc, ("kind", "arms"), _COMMON[1:] + ("sections", "point", "loads"))
+    out = _header(doc)
+    out["sections"], out["arms"] = _arms(doc, 3, _spatial_section)
+    out["point"] = vector("point", doc["point"], 3, "length") if "point" in doc else list(out["arms"][0]["points"][-1])
+    out["loads"] = _loads("loads", doc["loads"], 3) if "loads" in doc else []
+    return out
+
+
+#: PUU3 keyword -> (quantity, default in SI, constraint)
+PUU3_PARAMETERS: dict[str, tuple[str, Any, str]] = {
+    "a": ("length", 0.3, "positive"), "b": ("length", 0.1, "positive"), "l": ("length", 0.3, "positive"),
+    "alpha": ("angle", math.radians(45), "positive"), "theta": ("angle", 0.0, ""),
+    "K_alpha": ("rot_stiffness", 1.45e6, "positive"), "mu_c": ("dimensionless", 0.25, "positive"),
+    "d_s": ("length", 0.020, "positive"), "lead": ("length", 0.003, "positive"),
+    "E": ("pressure", 2.03e11, "positive"), "G": ("pressure", 7.85e10, "positive"),
+    "A": ("area", 2.01e-4, "positive"), "I_p": ("second_moment", 3.22e-9, "positive"),
+    "stroke": ("length", 0.1, "positive"), "cone": ("angle", math.radians(20), "positive"),
+    "ujoint": ("choice", "normal", ""),
+}
+WORKSPACE_DEFAULTS = {"edge": 0.1, "step": 0.002, "variant": "K"}
+MAP_DEFAULTS = {"z": "home", "half": 0.15, "n": 61}
+VARIANTS = ("K", "homogenized", "translational", "force")
+
+
+def _puu3(doc: dict) -> dict:
+    mapping("", doc, ("kind",), _COMMON[1:] + ("parameters", "poses", "loads", "workspace", "map"))
+    out = _header(doc)
+    prm = {}
+    given = doc.get("parameters", {})
+    if given is None:
+        given = {}
+    mapping("parameters", given, (), tuple(PUU3_PARAMETERS))
+    for k, (q, default, cons) in PUU3_PARAMETERS.items():
+        if k not in given:
+            prm[k] = default
+        elif q == "choice":
+            prm[k] = choice(_join("parameters", k), given[k], ("normal", "tangential"))
+        elif k == "K_alpha":
+            v = joint_stiffness(_join("parameters", k), given[k], q)
+            if v == "passive":
+                raise DescriptionError("parameters.K_alpha", "must be > 0 or 'rigid' (a passive actuator "
+                                                             "carries no load)")
+            prm[k] = v
+        else:
+            prm[k] = quantity(_join("parameters", k), given[k], q, positive=(cons == "positive"))
+    for k, hi in (("alpha", 90), ("cone", 90)):
+        if not prm[k] < math.pi / 2:
+            raise DescriptionError(_join("parameters", k), f"must be below {hi} deg (got "
+                                                           f"{_show(given.get(k, prm[k]))})")
+    out["parameters"] = prm
+    poses = []
+    for i, p in enumerate(sequence("poses", doc.get("poses", ["home"]), min_length=1)):
+        poses.append("home" if p == "home" else vector(_join("poses", i), p, 3, "length"))
+    out["poses"] = poses
+    out["loads"] = _loads("loads", doc["loads"], 3) if "loads" in doc else []
+    ws = doc.get("workspace", {})
+    if ws is False:
+        out["workspace"] = None
+    else:
+        ws = {} if ws is None or ws is True else ws
+        mapping("workspace", ws, (), tuple(WORKSPACE_DEFAULTS))
+        w = dict(WORKSPACE_DEFAULTS)
+        for k in ("edge", "step"):
+            if k in ws:
+                w[k] = quantity(_join("workspace", k), ws[k], "length", positive=True)
+        if "variant" in ws:
+            w["variant"] = choice("workspace.variant", ws["variant"], VARIANTS)
+        if w["step"] > w["edge"]:
+            raise DescriptionError("workspace.step", f"must not exceed workspace.edge = {w['edge']} m "
+                                                     f"(got {w['step']} m)")
+        if round(w["edge"] / w["step"]) + 1 > 201:
+            raise DescriptionError("workspace.step", f"gives {round(w['edge'] / w['step']) + 1} points per edge;"
+                                                     " at most 201 (use a larger step)")
+        out["workspace"] = w
+    mp = doc.get("map", {})
+    if mp is False:
+        out["map"] = None
+    else:
+        mp = {} if mp is None or mp is True else mp
+        mapping("map", mp, (), tuple(MAP_DEFAULTS))
+        g = dict(MAP_DEFAULTS)
+        if "z" in mp:
+            g["z"] = "home" if mp["z"] == "home" else quantity("map.z", mp["z"], "length")
+        if "half" in mp:
+            g["half"] = quantity("map.half", mp["half"], "length", positive=True)
+        if "n" in mp:
+            g["n"] = integer("map.n", mp["n"], 3, 401)
+        out["map"] = g
+    return out
+
+
+def validate(doc: Any) -> dict:
+    """Validate a parsed description and return it normalised (SI, defaults filled).
+
+    Raises
+    ------
+    DescriptionError
+    """
+    if doc is None:
+        raise DescriptionError("", "the file is empty (it needs at least 'kind:')")
+    if not isinstance(doc, dict):
+        raise DescriptionError("", f"the file must be a mapping of keys (kind: ..., arms: ...), not "
+                                   f"{_typename(doc)}")
+    if "kind" not in doc:
+        raise DescriptionError("kind", f"missing (required): one of {', '.join(KINDS)}")
+    kind = choice("kind", doc["kind"], KINDS)
+    return {"planar": _planar, "spatial": _spatial, "puu3": _puu3}[kind](doc)
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that refuses duplicate keys (a silent overwrite otherwise)."""
+
+
+def _construct_mapping(loader, node, deep=False):
+    seen = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            mark = key_node.start_mark
+            raise DescriptionError(str(key), "duplicate key", mark.line + 1, mark.column + 1)
+        seen[key] = True
+    return yaml.SafeLoader.construct_mapping(loader, node, deep)
+
+
+_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def loads(source: str) -> dict:
+    """Parse YAML text and validate it; see :func:`validate`.
+
+    Raises
+    ------
+    DescriptionError
+        With ``line`` and ``column`` for a YAML syntax error.
+
+    Examples
+    --------
+    >>> d = loads("kind: puu3\\nparameters: {l: 320 mm}\\nworkspace: false\\nmap: false")
+    >>> d["parameters"]["l"], d["poses"]
+    (0.32, ['home'])
+    >>> loads("kind: planar\\narms: [\\n")
+    Traceback (most recent call last):
+    ...
+    stiffkit.report.schema.DescriptionError: line 3, column 1: YAML syntax error: expected ',' or ']', but got '<stream end>'
+    """
+    try:
+        doc = yaml.load(source, Loader=_UniqueKeyLoader)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        reason = exc.problem or exc.context or "cannot be read"
+        if mark is None:
+            raise DescriptionError("", f"YAML syntax error: {reason}") from None
+        raise DescriptionError("", f"YAML syntax error: {reason}", mark.line + 1, mark.column + 1) from None
+    except yaml.YAMLError as exc:
+        raise DescriptionError("", f"YAML syntax error: {exc}") from None
+    return validate(doc)
+
+
+def load(path: str) -> dict:
+    """Read and validate a description file (UTF-8)."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            source = fh.read()
+    except FileNotFoundError:
+        raise DescriptionError("", f"file not found: {path}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise DescriptionError("", f"cannot read {path}: {exc}") from None
+    return loads(source)
+
+
+#: One line per key: (path, type and unit, default, meaning) -- printed by the book page.
+FORMAT: list[tuple[str, str, str, str]] = [
+    ("kind", "planar | spatial | puu3", "required", "which analysis"),
+    ("stiffkit", "integer", "1", "format version"),
+    ("name", "string", "'<kind> mechanism'", "title of the report"),
+    ("description", "string", "''", "free text shown under the title"),
+    ("sections", "mapping NAME: section", "{}", "planar/spatial: named link sections"),
+    ("sections.NAME (planar)", "E (Pa) and height, width (m), or E, A (m^2), I (m^4)", "-",
+     "Euler-Bernoulli section; height in the plane of motion"),
+    ("sections.NAME (spatial)", "E, G (Pa) and diameter (m), or E, G, A (m^2), Iy, Iz, J (m^4) [, y_axis]", "-",
+     "3-D beam with torsion; y_axis (base frame) needed when Iy != Iz"),
+    ("arms", "list of arms", "required (planar/spatial)", "serial sub-arms, base joint first"),
+    ("arms[i].points", "list of [x, y] / [x, y, z] (m)", "required", "joint positions, base frame"),
+    ("arms[i].joints (planar)", "list of stiffness (N*m/rad) | passive | rigid", "required",
+     "one revolute joint per point"),
+    ("arms[i].joints (spatial)", "list of {type: R|P, axis: [3 numbers], stiffness: N*m/rad (R), N/m (P) | passive | rigid}",
+     "required", "one joint per point"),
+    ("arms[i].links", "list of rigid | {section: NAME} | section mapping", "required",
+     "len(points) - 1 links, link j from points[j] to points[j+1]"),
+    ("point", "[x, y] / [x, y, z] (m)", "last point of arms[0]", "plate reference point (stiffness about it)"),
+    ("loads", "list of {name, force, moment}", "[]", "load cases for the deflections"),
+    ("loads[k].force", "[fx, fy] / [fx, fy, fz] (N)", "zeros", "force at the reference point"),
+    ("loads[k].moment", "mz / [mx, my, mz] (N*m)", "zeros", "moment"),
+    ("parameters", "mapping", "Li & Xu Tables 1-2", "puu3: PUU3 parameters, each optional"),
+    ("parameters.a, b, l, d_s, lead, stroke", "length (m)", "0.3, 0.1, 0.3, 0.02, 0.003, 0.1", "geometry, screw, half stroke"),
+    ("parameters.alpha, theta, cone", "angle (rad or '45 deg')", "45 deg, 0, 20 deg", "rail angle, twist, U-joint cone"),
+    ("parameters.K_alpha", "N*m/rad | rigid", "1.45e6", "lead-screw actuator stiffness"),
+    ("parameters.mu_c", "number", "0.25", "lead-screw friction coefficient"),
+    ("parameters.E, G", "pressure (Pa)", "2.03e11, 7.85e10", "leg moduli"),
+    ("parameters.A, I_p", "m^2, m^4", "2.01e-4, 3.22e-9", "leg area and polar moment"),
+    ("parameters.ujoint", "normal | tangential", "normal", "orientation of the first U-joint axis"),
+    ("poses", "list of home | [x, y, z] (m)", "[home]", "puu3: platform positions analysed"),
+    ("workspace", "false | {edge, step (m), variant}", "{edge: 0.1, step: 0.002, variant: K}",
+     "puu3: usable cube centred at home for the global indices"),
+    ("workspace.variant", "K | homogenized | translational | force", "K", "which matrix's eigenvalues"),
+    ("map", "false | {z (m) | home, half (m), n}", "{z: home, half: 0.15, n: 61}",
+     "puu3: horizontal section for the min/max stiffness maps"),
+]

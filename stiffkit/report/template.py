@@ -1,0 +1,148 @@
+"""The report notebooks, one template per kind, built with nbformat.
+
+The template is code (not a packaged ``.ipynb``) so that it is always in step
+with the package.  Its cell tagged ``parameters`` holds the defaults;
+:func:`stiffkit.report.execute.inject` adds the cell tagged
+``injected-parameters`` after it (the papermill convention) with the
+normalised description, the file name and its sha256.  Every number is
+computed by :mod:`.analysis`; the cells only show them.
+"""
+from __future__ import annotations
+
+import json
+
+import nbformat
+from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+
+__all__ = ["template", "parameters_source"]
+
+_INTRO = """\
+# Stiffness report
+
+This page was written by `stiffkit report`, which executed a template notebook with the parameters
+read from the description file named below.  The executed notebook is saved beside this page
+(`.ipynb`): open it in Jupyter, change `DESCRIPTION` in the cell *injected-parameters* (SI units:
+m, Pa, N, N·m, rad) and run all cells to redo the analysis.  Numbers are printed with five
+significant digits, each with its unit."""
+
+_SETUP = """\
+%matplotlib inline
+%config InlineBackend.figure_formats = ["png"]
+import matplotlib.pyplot as plt
+import numpy as np
+
+from stiffkit.report import analysis, build, display as rd
+
+rd.set_protocol(PROGRESS_PROTOCOL)
+model = build.build(DESCRIPTION)
+rd.show(rd.header_html(DESCRIPTION, SOURCE, SHA256))"""
+
+_FOOTER = "rd.show(rd.footer_html(SOURCE, SHA256))"
+
+_RESULTS = "rd.show_results(res)"
+
+
+def parameters_source(desc: dict | None = None, source: str = "", sha256: str = "",
+                      protocol: bool = False) -> str:
+    """Source of a parameters cell (the defaults when called without arguments)."""
+    d = "None" if desc is None else "json.loads(" + repr(json.dumps(desc, indent=1, ensure_ascii=False)) + ")"
+    return ("import json\n\n"
+            "# the normalised description (SI units, defaults filled in) -- edit and re-run\n"
+            f"DESCRIPTION = {d}\n"
+            f"SOURCE = {source!r}\n"
+            f"SHA256 = {sha256!r}\n"
+            f"PROGRESS_PROTOCOL = {bool(protocol)!r}   # True: progress lines for the stiffkit report command")
+
+
+def _planar_cells() -> list:
+    return [
+        new_markdown_cell("## The mechanism\n\nLinks as drawn from the model (grey bars: flexible, width "
+                          "after the section height; black double lines: rigid), joints by kind, the D-H "
+                          "frames of the procedure (x red, y green) and the reference point P of the plate."),
+        new_code_cell("ax = rd.draw_planar(model)\nplt.show()"),
+        new_markdown_cell("## Stiffness and compliance\n\nAbout the reference point P, base-frame axes: "
+                          "displacement (x, y, θ), load (f_x, f_y, m_z) (Nagai & Liu eqs. (20)-(22), "
+                          "passive joints by the exact limit). K maps displacement to load, C = K⁻¹ load "
+                          "to displacement."),
+        new_code_cell('res = analysis.planar(model, DESCRIPTION)\n'
+                      'rd.show(rd.matrix_html(res["stiffness"], "stiffness", "Stiffness K about P"))\n'
+                      'rd.show(rd.matrix_html(res["compliance"], "compliance", "Compliance C = K⁻¹ about P"))\n'
+                      'rd.show(rd.singular_html(res))'),
+        new_markdown_cell("## Eigenvalues and directions\n\nK mixes units (N/m, N/rad, N·m/rad), so its "
+                          "eigenvalues depend on the unit of length; they are given in SI.  The compliance "
+                          "ellipse below is unit-consistent: its semi-axes are the eigenvalues (m/N) of the "
+                          "2×2 compliance of P under pure forces (the moment left free)."),
+        new_code_cell('rd.show(rd.eigen_html(res["eigen"], 3))\nrd.show(rd.ellipse_html(res))'),
+        new_markdown_cell("## Compliance ellipse\n\nThe deflections of P under forces of one magnitude in "
+                          "every direction, drawn at P on the mechanism (scaled to be visible; the scale is "
+                          "in the legend) and on its own."),
+        new_code_cell("rd.draw_planar_ellipse(model, res)\nplt.show()"),
+        new_markdown_cell("## Deflections under the load cases\n\nThe load acts at P (force, moment); the "
+                          "deflection is C w."),
+        new_code_cell('rd.show(rd.deflection_html(res["deflections"], 3))'),
+    ]
+
+
+def _spatial_cells() -> list:
+    return [
+        new_markdown_cell("## The mechanism\n\nBeams as lines (dotted: rigid), joints by kind with their "
+                          "axes (red passive, green spring, grey rigid), the plate and the reference point."),
+        new_code_cell("ax = rd.draw_spatial(model)\nplt.show()"),
+        new_markdown_cell("## Stiffness and compliance\n\nAbout the reference point, base-frame axes: twist "
+                          "(translation, rotation), wrench (force, moment) (Nagai & Liu eqs. (10)-(22), "
+                          "passive joints by the exact limit)."),
+        new_code_cell('res = analysis.spatial(model, DESCRIPTION)\n'
+                      'rd.show(rd.matrix_html(res["stiffness"], "stiffness", "Stiffness K about the reference point"))\n'
+                      'rd.show(rd.matrix_html(res["compliance"], "compliance", "Compliance C = K⁻¹"))\n'
+                      'rd.show(rd.singular_html(res))'),
+        new_markdown_cell("## Eigenvalues and directions\n\nK mixes units, so its eigenvalues are given in "
+                          "SI and depend on the unit of length; the eigenscrew springs below do not."),
+        new_code_cell('rd.show(rd.eigen_html(res["eigen"], 6))'),
+        new_markdown_cell("## Eigenscrew springs\n\nThe body held by K behaves as if suspended by six screw "
+                          "springs (Li & Xu eqs. (24)-(28), `stiffkit.screws`): axis direction n, nearest "
+                          "point r to the reference point, pitch h, spring constant k."),
+        new_code_cell('rd.show(rd.eigenscrew_html(res["eigenscrews"]))\n'
+                      'rd.draw_springs(res["stiffness"], res["point"])\nplt.show()'),
+        new_markdown_cell("## Deflections under the load cases\n\nThe wrench acts at the reference point; "
+                          "the twist is C w."),
+        new_code_cell('rd.show(rd.deflection_html(res["deflections"], 6))'),
+    ]
+
+
+def _puu3_cells() -> list:
+    return [
+        new_markdown_cell("## The machine\n\nThe 3-PUU of Li & Xu (2008) with the given parameters "
+                          "(`stiffkit.puu.PUU3`), drawn at each pose analysed."),
+        new_code_cell("rd.show(rd.puu_parameters_html(DESCRIPTION))\nrd.draw_puu(model, DESCRIPTION)\nplt.show()"),
+        new_markdown_cell("## Stiffness at the poses\n\nK = Jᵀ χ J (Li & Xu eq. (21)) at the platform centre "
+                          "P, twist (translation, rotation), wrench (force, moment), base-frame axes; its "
+                          "eigenvalues (SI, mixed units as in the paper), the eigenscrew springs and the "
+                          "deflections under the load cases at every pose."),
+        new_code_cell("res = analysis.puu3(model, DESCRIPTION, progress=rd.progress)\n"
+                      "rd.show_puu_poses(res)"),
+        new_markdown_cell("## Minimum and maximum stiffness maps\n\nThe smallest and largest eigenvalue of K "
+                          "over a horizontal section of the workspace (Li & Xu Fig. 7); blank where the pose "
+                          "is out of reach."),
+        new_code_cell("rd.draw_puu_maps(res)\nplt.show()"),
+        new_markdown_cell("## Global indices of the usable workspace\n\nThe minimum of the minimum "
+                          "eigenvalues and the maximum of the maximum ones over the reachable poses of the "
+                          "usable cube centred at home (Li & Xu section 4.1, Fig. 8)."),
+        new_code_cell("rd.show(rd.global_html(res))"),
+    ]
+
+
+def template(kind: str) -> nbformat.NotebookNode:
+    """The report notebook of one kind (``planar``, ``spatial``, ``puu3``), not executed."""
+    body = {"planar": _planar_cells, "spatial": _spatial_cells, "puu3": _puu3_cells}[kind]()
+    cells = [new_markdown_cell(_INTRO),
+             new_code_cell(parameters_source(), metadata={"tags": ["parameters"]}),
+             new_code_cell(_SETUP)]
+    cells += body
+    cells += [new_markdown_cell("## Results as data\n\nThe numbers above, machine-readable "
+                                "(`stiffkit.report.read_results`)."),
+              new_code_cell(_RESULTS, metadata={"tags": ["report-results"]}),
+              new_code_cell(_FOOTER, metadata={"tags": ["footer"]})]
+    nb = new_notebook(cells=cells, metadata={
+        "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
+        "language_info": {"name": "python"}})
+    return nb
