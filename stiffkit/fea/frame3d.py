@@ -159,7 +159,6 @@ def frame_model(mechanism: Any, *, tol: float = 1e-9):
                 if jt.rigid:
                     continue
                 a = np.asarray(jt.axis, float)
-                L = float(np.linalg.norm(mem["pj"] - mem["pi"]))
                 if _parallel(a, x, tol):
                     if jt.passive:
                         mem["rel"][off + (0 if jt.kind == "P" else 3)] = True

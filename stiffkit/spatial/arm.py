@@ -29,7 +29,7 @@ import numpy as np
 import sympy as sp
 
 from .. import assembly
-from ..checks import check_real, check_stiffness
+from ..checks import check_real
 from ..errors import InvalidParameterError
 from ..planar.arm import passive_symbol
 from . import _backend as bk

@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from ..checks import check_positive, check_stiffness, is_infinite, is_symbolic
+from ..checks import check_positive, check_stiffness, is_infinite
 from ..errors import InvalidParameterError
 from . import _backend as bk
 

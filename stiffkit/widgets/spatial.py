@@ -16,7 +16,7 @@ import ipywidgets as widgets
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..papers.li_xu_spatial import leg_beam, spatial_stiffness
+from ..papers.li_xu_spatial import spatial_stiffness
 from ..plotting.spatial import plot_side_by_side_maps
 from ..puu import PUU3
 from ..spatial import Beam
