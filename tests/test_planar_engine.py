@@ -154,3 +154,10 @@ def test_translational_compliance_with_free_rotation():
     m_rigid = Mechanism([Arm(a.points, [math.inf] * 3, a.links) for a in (arm1, arm2)])
     np.testing.assert_allclose(m_rigid.translational_compliance(), m_rigid.compliance()[:2, :2],
                                rtol=1e-10)
+
+
+def test_mechanism_link_compliance_accessor():
+    b = Beam.rectangular(E, h, w)
+    m = Mechanism([Arm([(0, 0), (0.1, 0), (0.1, 0.12)], [1e4, 0, 0], [b, None])])
+    np.testing.assert_allclose(m.link_compliance(0, 0), link_compliance(b, 0.1))
+    np.testing.assert_array_equal(m.link_compliance(0, 1), np.zeros((3, 3)))

@@ -92,6 +92,8 @@ def test_mechanism_arguments():
         Mechanism([arm], point=(0, 0, 0))
     with pytest.raises(InvalidParameterError, match="^arm = "):
         Mechanism([arm]).arm_stiffness(3)
+    with pytest.raises(InvalidParameterError, match="^link = "):
+        Mechanism([arm]).link_compliance(0, 1)
 
 
 def test_compliance_of_a_singular_mechanism():

@@ -66,6 +66,13 @@ class Mechanism:
         return self.arms[i]
 
     # ------------------------------------------------------------------ per step
+    def link_compliance(self, arm: int, link: int) -> Any:
+        """``C_L`` of link ``i(j)`` in its own frame (x along the link), §III-D (``i = arm+1``)."""
+        a = self._arm(arm)
+        if not isinstance(link, (int, np.integer)) or not 0 <= link < len(a.links):
+            raise InvalidParameterError("link", link, f"must be a link index 0..{len(a.links) - 1}")
+        return a.link_compliance(link)
+
     def element_compliance(self, arm: int, joint: int) -> Any:
         """``C*_ij`` of eq. (11)/(28) in ``Sigma_ij`` (``i = arm+1``, ``j = joint+1``)."""
         return self._arm(arm).element_compliance(joint, arm + 1)
