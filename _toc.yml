@@ -13,6 +13,9 @@ parts:
     chapters:
       - file: notebooks/05-puu-stiffness
       - file: notebooks/06-eigenscrews
+  - caption: Both papers on one machine
+    chapters:
+      - file: notebooks/07-spatial-procedure
   - caption: Reference
     chapters:
       - file: book/errata
