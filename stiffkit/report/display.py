@@ -280,7 +280,7 @@ def draw_puu(model: Any, desc: dict):
 
 def show_puu_poses(res: dict) -> None:
     for i, r in enumerate(res["poses"]):
-        p = np.asarray(r["pose"]) * 1e3
+        p = np.round(np.asarray(r["pose"]), 12) * 1e3 + 0.0
         show(f"<h3>Pose {i + 1}: P = ({p[0]:.4g}, {p[1]:.4g}, {p[2]:.4g}) mm</h3>"
              + vector_table(["", "d_1 (m)", "d_2 (m)", "d_3 (m)"], [["actuator displacements"] + r["d"]]))
         show(matrix_html(r["stiffness"], "stiffness", f"Stiffness K at pose {i + 1}"))

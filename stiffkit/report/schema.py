@@ -157,9 +157,12 @@ def joint_stiffness(path: str, value: Any, kind: str) -> float | str:
         return value.strip()
     if isinstance(value, float) and math.isinf(value) and value > 0:
         return "rigid"
-    x = quantity(path, value, kind, nonnegative=True) if not isinstance(value, (dict, list)) else None
-    if x is None:
+    if isinstance(value, (dict, list)):
         raise DescriptionError(path, f"must be 'passive', 'rigid' or a stiffness, not {_typename(value)}")
+    x = quantity(path, value, kind)
+    if x < 0:
+        raise DescriptionError(path, f"must be >= 0 (got {_show(value)}; 0 or 'passive' is a passive joint, "
+                                     "'rigid' a rigid one)")
     return "passive" if x == 0 else x
 
 
@@ -457,6 +460,9 @@ def loads(source: str) -> dict:
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         reason = exc.problem or exc.context or "cannot be read"
+        cm = exc.context_mark
+        if exc.problem and exc.context and cm is not None and mark is not None and cm.line != mark.line:
+            reason += f" ({exc.context} that starts at line {cm.line + 1}, column {cm.column + 1})"
         if mark is None:
             raise DescriptionError("", f"YAML syntax error: {reason}") from None
         raise DescriptionError("", f"YAML syntax error: {reason}", mark.line + 1, mark.column + 1) from None

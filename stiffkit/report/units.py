@@ -112,7 +112,8 @@ def parse_unit(text: str) -> tuple[float, tuple[int, int, int]]:
             name, power = m.group(1), int(m.group(2) or 1)
             if name not in _BASE:
                 # a trailing digit may have been glued on (m2, mm4)
-                raise UnitError(f"unknown unit {name!r} in {text!r} (known: {', '.join(sorted(_BASE))})")
+                where = "" if name == text else f" in {text!r}"
+                raise UnitError(f"unknown unit {name!r}{where} (known: {', '.join(sorted(_BASE))})")
             s, d = _BASE[name]
             scale *= s ** (sign * power)
             dim = _add(dim, d, sign * power)

@@ -1,0 +1,216 @@
+"""End-to-end: ``stiffkit report`` on the two examples (and a spatial description).
+
+Each test module run executes three report notebooks (a few seconds each); the
+3-PUU example runs on a coarse workspace grid here (the file itself asks for
+the paper's 51^3 poses).  The numbers read back from the executed notebooks
+are compared with the package's own results.
+"""
+from __future__ import annotations
+
+import contextlib
+import html.parser
+import io
+import math
+import re
+from pathlib import Path
+
+import nbformat
+import numpy as np
+import pytest
+
+from stiffkit import __version__
+from stiffkit.cli import main
+from stiffkit.report import read_results
+from stiffkit.report.display import PROTOCOL_PREFIX
+from stiffkit.report.execute import sha256_of
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+SPATIAL = """\
+kind: spatial
+name: three rods at one plate point
+sections:
+  rod: {E: 210 GPa, G: 81 GPa, diameter: 12 mm}
+  flat: {E: 210 GPa, G: 81 GPa, A: 1.2e-4 m^2, Iy: 1.0e-9 m^4, Iz: 4.0e-9 m^4, J: 2.5e-9 m^4, y_axis: [0, 0, 1]}
+arms:
+  - points: [[0, 0, 0], [300 mm, 0, 0]]
+    joints:
+      - {type: R, axis: [0, 0, 1], stiffness: rigid}
+      - {type: R, axis: [0, 0, 1], stiffness: rigid}
+    links: [{section: rod}]
+  - points: [[300 mm, 300 mm, 0], [300 mm, 0, 0]]
+    joints:
+      - {type: R, axis: [0, 0, 1], stiffness: 2e4 N*m/rad}
+      - {type: R, axis: [1, 0, 0], stiffness: passive}
+    links: [{section: flat}]
+  - points: [[300 mm, 0, -300 mm], [300 mm, 0, 0]]
+    joints:
+      - {type: P, axis: [0, 0, 1], stiffness: 1e6 N/m}
+      - {type: R, axis: [0, 1, 0], stiffness: rigid}
+    links: [{section: rod}]
+point: [300 mm, 0, 0]
+loads:
+  - {name: 10 N down, force: [0, 0, -10 N]}
+  - {name: torque, moment: [0, 0, 1 N*m]}
+"""
+
+
+def _run(tmp: Path, name: str, text: str, *extra: str) -> tuple[Path, dict]:
+    src = tmp / f"{name}.yaml"
+    src.write_text(text, encoding="utf-8")
+    out = tmp / "out" / f"{name}.html"
+    out.parent.mkdir(exist_ok=True)
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        assert main(["report", str(src), "-o", str(out), *extra]) == 0
+    (tmp / "stderr.txt").write_text(err.getvalue())
+    return out, read_results(out.with_suffix(".ipynb"))
+
+
+@pytest.fixture(scope="module")
+def fig5(tmp_path_factory):
+    return _run(tmp_path_factory.mktemp("fig5"), "fig5", (EXAMPLES / "fig5-nagai-liu.yaml").read_text())
+
+
+@pytest.fixture(scope="module")
+def puu(tmp_path_factory):
+    text = (EXAMPLES / "puu3-default.yaml").read_text()
+    coarse = text.replace("step: 2 mm", "step: 10 mm").replace("n: 61", "n: 21")
+    assert coarse != text
+    return _run(tmp_path_factory.mktemp("puu"), "puu3", coarse, "--progress")
+
+
+@pytest.fixture(scope="module")
+def spatial(tmp_path_factory):
+    return _run(tmp_path_factory.mktemp("spatial"), "spatial", SPATIAL)
+
+
+# ----------------------------------------------------------------------------- numbers
+def test_fig5_numbers_match_the_package(fig5):
+    from stiffkit.papers import nagai_liu as nl
+    _, r = fig5
+    mech = nl.case_mechanism("I")
+    K, C = mech.stiffness(), mech.compliance()
+    # the file gives 220 mm where the package computes L11 + L22: equal to round-off only
+    np.testing.assert_allclose(r["stiffness"], K, rtol=1e-12, atol=1e-12 * np.abs(K).max())
+    np.testing.assert_allclose(r["compliance"], C, rtol=1e-12, atol=1e-12 * np.abs(C).max())
+    # Table II as printed (proposed method), to the printed digits
+    assert np.max(nl.matrix_scale_error(np.array(r["compliance"]), nl.PRINTED["II"]["proposed"])) < 2e-4
+    np.testing.assert_allclose(r["point"], [nl.L11, nl.L12])
+    Ct = mech.translational_compliance()
+    np.testing.assert_allclose(r["translational_compliance"], Ct, rtol=1e-12, atol=1e-12 * np.abs(Ct).max())
+    np.testing.assert_allclose(r["ellipse"]["semi_axes"], np.linalg.eigvalsh(Ct)[::-1], rtol=1e-12)
+    np.testing.assert_allclose(r["eigen"]["values"], np.linalg.eigvalsh(mech.stiffness()), rtol=1e-9)
+    assert [d["name"] for d in r["deflections"]] == ["100 N along x", "100 N along y", "1 N*m about z"]
+    for d, w in zip(r["deflections"], ([100, 0, 0], [0, 100, 0], [0, 0, 1])):
+        np.testing.assert_allclose(d["wrench"], w)
+        t = C @ np.array(w, float)
+        np.testing.assert_allclose(d["twist"], t, rtol=1e-12, atol=1e-12 * np.abs(t).max())
+
+
+def test_puu3_numbers_match_the_package(puu):
+    from stiffkit import indices
+    from stiffkit.puu import PUU3
+    _, r = puu
+    m = PUU3()
+    np.testing.assert_allclose(r["home"], m.home(), atol=1e-15)
+    poses = [m.home(), np.array([0.03, 0.0, -0.25])]
+    assert len(r["poses"]) == 2
+    for rp, p in zip(r["poses"], poses):
+        np.testing.assert_allclose(rp["pose"], p, atol=1e-15)
+        K = m.stiffness(p)
+        np.testing.assert_allclose(rp["stiffness"], K, rtol=1e-12, atol=1e-9 * np.abs(K).max())
+        np.testing.assert_allclose(rp["d"], m.ik(p), atol=1e-15)
+        np.testing.assert_allclose(rp["extremes"], m.eigen_extremes(p), rtol=1e-9)
+        for d, w in zip(rp["deflections"], ([0, 0, -100, 0, 0, 0], [100, 0, 0, 0, 0, 0])):
+            t = m.displacement(p, w)
+            np.testing.assert_allclose(d["twist"], t, rtol=1e-8, atol=1e-10 * np.abs(t).max())
+    lo, hi = indices.global_extremes(m, edge=0.1, step=0.01)
+    ws = r["workspace"]
+    assert (ws["edge"], ws["step"], ws["points"]) == (0.1, 0.01, 11 ** 3)
+    np.testing.assert_allclose([ws["min"], ws["max"]], [lo, hi], rtol=1e-12)
+    em = indices.eigen_map(m, m.home()[2], 0.15, 21)
+    np.testing.assert_allclose(np.array(r["map"]["min"], dtype=float), em["min"], rtol=1e-12, equal_nan=True)
+    np.testing.assert_allclose(np.array(r["map"]["max"], dtype=float), em["max"], rtol=1e-12, equal_nan=True)
+
+
+def test_spatial_numbers_match_the_package(spatial):
+    from stiffkit.screws import eigenscrews
+    from stiffkit.spatial import Arm, Beam, Joint, Mechanism
+    _, r = spatial
+    rod = Beam.circular(210e9, 81e9, 0.012)
+    flat = Beam(210e9, 81e9, 1.2e-4, 1.0e-9, 4.0e-9, 2.5e-9, y_axis=(0, 0, 1))
+    z, x, y = (0, 0, 1), (1, 0, 0), (0, 1, 0)
+    P = (0.3, 0, 0)
+    arms = [Arm([(0, 0, 0), P], [Joint("R", z, math.inf), Joint("R", z, math.inf)], [rod]),
+            Arm([(0.3, 0.3, 0), P], [Joint("R", z, 2e4), Joint("R", x, 0)], [flat]),
+            Arm([(0.3, 0, -0.3), P], [Joint("P", z, 1e6), Joint("R", y, math.inf)], [rod])]
+    mech = Mechanism(arms, P)
+    K = mech.stiffness()
+    np.testing.assert_allclose(r["stiffness"], K, rtol=1e-12, atol=1e-12 * np.abs(K).max())
+    C = mech.compliance()
+    np.testing.assert_allclose(r["compliance"], C, rtol=1e-10, atol=1e-12 * np.abs(C).max())
+    es = eigenscrews(K)
+    np.testing.assert_allclose(r["eigenscrews"]["eigenstiffness"], es.eigenstiffness, rtol=1e-9)
+    np.testing.assert_allclose(r["eigenscrews"]["spring_constant"], es.spring_constant, rtol=1e-9)
+    t = C @ [0, 0, -10, 0, 0, 0]
+    np.testing.assert_allclose(r["deflections"][0]["twist"], t, rtol=1e-10, atol=1e-10 * np.abs(t).max())
+
+
+# ----------------------------------------------------------------------------- the pages
+class _Links(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.urls, self.tags, self.imgs = [], [], 0
+
+    def handle_starttag(self, tag, attrs):
+        self.tags.append(tag)
+        for k, v in attrs:
+            if k in ("src", "href", "srcset", "data", "action", "poster"):
+                self.urls.append((tag, v or ""))
+        if tag == "img":
+            self.imgs += 1
+
+
+@pytest.mark.parametrize("which", ["fig5", "puu", "spatial"])
+def test_html_is_self_contained(which, request):
+    out, _ = request.getfixturevalue(which)
+    text = out.read_text(encoding="utf-8")
+    p = _Links()
+    p.feed(text)
+    external = [(t, u) for t, u in p.urls if not u.startswith(("data:", "#"))]
+    assert external == []
+    assert "script" not in p.tags and "iframe" not in p.tags and "link" not in p.tags
+    assert not re.search(r"url\(\s*['\"]?(https?:)?//", text)      # no CSS fetches
+    assert "@import" not in text
+    assert p.imgs >= 2
+    assert "<main>" in text
+
+
+@pytest.mark.parametrize("which,src", [("fig5", "fig5.yaml"), ("puu", "puu3.yaml")])
+def test_footer_traces_the_input(which, src, request):
+    out, _ = request.getfixturevalue(which)
+    text = out.read_text(encoding="utf-8")
+    sha = sha256_of(out.parent.parent / src)
+    assert f"stiffkit {__version__}" in text and sha in text
+    nb = nbformat.read(str(out.with_suffix(".ipynb")), as_version=4)
+    injected = [c for c in nb.cells if "injected-parameters" in c.metadata.get("tags", [])]
+    assert len(injected) == 1 and sha in injected[0].source
+    assert "PROGRESS_PROTOCOL = False" in injected[0].source      # re-runs in Jupyter use tqdm
+
+
+def test_executed_notebook_is_clean(puu):
+    out, _ = puu
+    nb = nbformat.read(str(out.with_suffix(".ipynb")), as_version=4)
+    for c in nb.cells:
+        for o in c.get("outputs", []):
+            assert o["output_type"] != "error"
+            assert PROTOCOL_PREFIX not in str(o.get("text", ""))
+    assert sorted(p.name for p in out.parent.iterdir()) == ["puu3.html", "puu3.ipynb"]   # no temp files
+
+
+def test_progress_bar_on_stderr(puu):
+    out, _ = puu
+    err = (out.parent.parent / "stderr.txt").read_text()
+    assert "usable workspace" in err and "/11 [" in err        # tqdm over the 11 z-slices
+    assert f"wrote {out}" in err
