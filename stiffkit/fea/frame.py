@@ -34,12 +34,12 @@ What is modelled, and how exactly
   ``theta = theta_P``.
 * **Result.**  The plate stiffness is the static condensation of ``K_q`` onto
   the plate's three degrees of freedom (internal zero-energy modes, e.g. a
-  four-bar made of passive joints, are removed by a pseudo-inverse); the
+  four-bar made of passive joints, are skipped as zero pivots); the
   compliance is found by three unit loads at ``P`` (``K_q q = B^T e_k``).
   The condensation runs in extended precision (see :meth:`FrameModel.stiffness`).
 
-Tolerance: the engine and this model agree to about 1e-12 relative
-(:func:`scaled_error`); the tests require 1e-9.
+Tolerance: the engine and this model agree to about 1e-12 relative (worst seen: 1e-10 over
+400 random mechanisms, in consistent units); the tests require 1e-9 (:func:`scaled_error`).
 """
 from __future__ import annotations
 

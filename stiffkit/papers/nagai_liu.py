@@ -252,7 +252,7 @@ def l_arm(P: Sequence[Any], first: Any, second: Any, lengths: Sequence[Any],
     lengths : (L1, L2)
         Link lengths, m (numbers or sympy symbols).
     joints : 3 stiffnesses
-    links : 2 of Beam or None
+    links : 2 of stiffkit.planar.Beam or None
     """
     u1, u2 = _unit(first, "first"), _unit(second, "second")
     L1, L2 = lengths
@@ -280,7 +280,7 @@ def fig5_mechanism(links: Beam | None | Sequence[Beam | None] = None,
 
     Parameters
     ----------
-    links : Beam, None, or 4 of them
+    links : stiffkit.planar.Beam, None, or 4 of them
         Sections of links 11, 12, 21, 22 (one Beam for all; ``None`` rigid).
     joints : 6 stiffnesses, optional
         ``(K_J11, K_J12, K_J13, K_J21, K_J22, K_J23)``; default all rigid
@@ -291,7 +291,7 @@ def fig5_mechanism(links: Beam | None | Sequence[Beam | None] = None,
 
     Returns
     -------
-    Mechanism
+    stiffkit.planar.Mechanism
         Reference point ``P = (L11, L12)`` (``Sigma_T``), base at ``O11 = (0, 0)``.
     """
     joints, links = _joints_and_links(joints, links)

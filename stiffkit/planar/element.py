@@ -122,7 +122,7 @@ def link_compliance(beam: Beam | None, length: Any) -> Any:
 
     Parameters
     ----------
-    beam : Beam or None
+    beam : stiffkit.planar.Beam or None
         The section; ``None`` is a rigid link (compliance 0).
     length : float or sympy expression
         Link length ``L``, m (> 0).

@@ -29,7 +29,7 @@ class Mechanism:
 
     Parameters
     ----------
-    arms : sequence of Arm
+    arms : sequence of stiffkit.planar.Arm
         The sub-arms (at least one).
     point : (x, y), optional
         Origin of the top-plate frame ``Sigma_T`` (axes parallel to the base),

@@ -46,7 +46,7 @@ def draw_mechanism(mechanism: Any, ax: plt.Axes | None = None, *, frames: bool =
 
     Parameters
     ----------
-    mechanism : Mechanism
+    mechanism : stiffkit.planar.Mechanism
     ax : Axes, optional
     frames : bool
         Draw the D-H frames.
