@@ -50,7 +50,7 @@ __all__ = [
     "case_v_mechanism", "case_mechanism", "section_fit", "right_angle_structures",
     "matrix_scale_error", "fig5_mechanism_at", "comparison", "comparison_markdown",
     "LINK_SYMBOLS", "symbolic_links", "symbolic_joints", "symbolic_lengths", "to_paper_symbols",
-    "from_paper_symbols",
+    "from_paper_symbols", "html_table", "comparison_rows", "comparison_html",
 ]
 
 #: Young's modulus of every link (Table I), Pa.
@@ -490,6 +490,44 @@ def comparison(case: str) -> dict[str, Any]:
         e[M == 0] = np.nan
         entry_err[k] = e
     return dict(table=table, computed=C, printed=printed, scale_error=scale_err, entry_error=entry_err)
+
+
+def html_table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
+    """A plain HTML table (rendered by the book, unlike markdown tables in outputs)."""
+    import html as _html
+    head = "".join(f"<th>{_html.escape(str(h))}</th>" for h in header)
+    body = "".join("<tr>" + "".join(f"<td>{_html.escape(str(v))}</td>" for v in r) + "</tr>"
+                   for r in rows)
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+
+
+def comparison_rows(case: str, unit: float | None = None) -> tuple[list[str], list[list[str]]]:
+    """Header and rows of :func:`comparison` as strings (errors in %)."""
+    r = comparison(case)
+    if unit is None:
+        unit = 1e-7 if case in ("I", "IV", "V") else 1e-6
+    exp = int(round(math.log10(unit)))
+    names = ("x", "y", "θ")
+    cols = [k for k in ("proposed", "fea") if k in r["printed"]]
+    header = ["entry", f"computed (×1e{exp})"]
+    for k in cols:
+        header += [f"printed {k}", f"Δ/scale {k}", f"Δ/entry {k}"]
+    rows = []
+    for i in range(3):
+        for j in range(3):
+            row = [f"C_{names[i]}{names[j]}", f"{r['computed'][i, j] / unit:.5g}"]
+            for k in cols:
+                ee = r["entry_error"][k][i, j]
+                row += [f"{r['printed'][k][i, j] / unit:.5g}",
+                        f"{100 * r['scale_error'][k][i, j]:.3f} %",
+                        "—" if np.isnan(ee) else f"{100 * ee:.2f} %"]
+            rows.append(row)
+    return header, rows
+
+
+def comparison_html(case: str, unit: float | None = None) -> str:
+    """:func:`comparison` as an HTML table."""
+    return html_table(*comparison_rows(case, unit))
 
 
 def comparison_markdown(case: str, unit: float | None = None) -> str:
