@@ -50,7 +50,7 @@ __all__ = [
     "case_v_mechanism", "case_mechanism", "section_fit", "right_angle_structures",
     "matrix_scale_error", "fig5_mechanism_at", "comparison", "comparison_markdown",
     "LINK_SYMBOLS", "symbolic_links", "symbolic_joints", "symbolic_lengths", "to_paper_symbols",
-    "from_paper_symbols", "html_table", "comparison_rows", "comparison_html",
+    "from_paper_symbols", "stiffness_in_paper_symbols", "html_table", "comparison_rows", "comparison_html",
 ]
 
 #: Young's modulus of every link (Table I), Pa.
@@ -209,6 +209,24 @@ def from_paper_symbols(M: Any) -> sp.Matrix:
     ``L``, ``E``, ``A``, ``I`` and ``K``.
     """
     return sp.Matrix(M).xreplace({v: k for k, v in _paper_map().items()})
+
+
+def stiffness_in_paper_symbols(M: Any) -> sp.Matrix:
+    """Write a stiffness in the paper's link compliances ``C_Lija``, ``C_Lijb`` (display only).
+
+    ``E_ij`` and ``A_ij`` are eliminated through ``C_Lb = L^3/(3 E I)`` and
+    ``C_La = L/(E A)`` and every entry is factored; joint stiffnesses stay
+    ``K_Jij``.  (``C_Lc = 3 C_Lb / (2 L)`` and ``C_Ld = 3 C_Lb / L^2`` for an
+    Euler-Bernoulli link, so two symbols per link suffice.)
+    """
+    sub = {}
+    for n, (E_, A, I) in LINK_SYMBOLS.items():
+        Ln = SYMBOLS["L" + n]
+        a = sp.Symbol(f"C_L{n}a", positive=True)
+        b = sp.Symbol(f"C_L{n}b", positive=True)
+        sub[E_] = Ln**3 / (3 * I * b)
+        sub[A] = 3 * I * b / (Ln**2 * a)
+    return sp.Matrix(M).xreplace(sub).applyfunc(sp.factor)
 
 
 def to_paper_symbols(M: Any) -> sp.Matrix:
