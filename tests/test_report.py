@@ -214,3 +214,23 @@ def test_progress_bar_on_stderr(puu):
     err = (out.parent.parent / "stderr.txt").read_text()
     assert "usable workspace" in err and "/11 [" in err        # tqdm over the 11 z-slices
     assert f"wrote {out}" in err
+
+
+def test_singular_planar_report(tmp_path):
+    """Fig. 5 with its real joints (11, 21 active, the others passive): the plate turns freely about P."""
+    from stiffkit.papers import nagai_liu as nl
+    text = (EXAMPLES / "fig5-nagai-liu.yaml").read_text().replace(
+        "joints: [rigid, rigid, rigid]", "joints: [2e4 N*m/rad, passive, passive]")
+    out, r = _run(tmp_path, "fig5p", text)
+    mech = nl.fig5_mechanism(nl.section("I"), joints=[2e4, 0, 0, 2e4, 0, 0])
+    K = mech.stiffness()
+    np.testing.assert_allclose(r["stiffness"], K, rtol=1e-12, atol=1e-12 * np.abs(K).max())
+    assert r["compliance"] is None and "singular" in r["singular"]
+    np.testing.assert_allclose(np.abs(r["eigen"]["free_motions"]), [[0, 0, 1]], atol=1e-12)
+    Ct = mech.translational_compliance()
+    np.testing.assert_allclose(r["translational_compliance"], Ct, rtol=1e-12, atol=1e-12 * np.abs(Ct).max())
+    fx, fy, mz = r["deflections"]
+    np.testing.assert_allclose(fx["twist"][:2], Ct @ [100, 0], rtol=1e-12, atol=1e-12 * np.abs(Ct).max() * 100)
+    assert fx["note"].startswith("minimum-norm")
+    assert mz["twist"] is None and mz["note"].startswith("no static equilibrium")
+    assert "The stiffness is singular" in out.read_text()

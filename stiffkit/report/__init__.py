@@ -11,7 +11,7 @@ written.
 - :func:`read_results` -- the numbers of an executed report.
 - :class:`DescriptionError` -- bad input, with the key path at fault.
 """
-from .execute import ReportError, read_results, results_of, run
+from .execute import ReportError, read_results, results_of, run, show_outputs
 from .schema import DescriptionError, load, loads
 
-__all__ = ["run", "load", "loads", "read_results", "results_of", "DescriptionError", "ReportError"]
+__all__ = ["run", "load", "loads", "read_results", "results_of", "show_outputs", "DescriptionError", "ReportError"]

@@ -270,7 +270,7 @@ def draw_puu(model: Any, desc: dict):
     import matplotlib.pyplot as plt
     from ..plotting.puu import draw_machine
     from .build import puu_poses
-    P = puu_poses(model, desc)[:4]
+    P = np.round(puu_poses(model, desc)[:4], 12) + 0.0      # no "-0" from round-off in the titles
     fig = plt.figure(figsize=(5.2 * len(P), 5), layout="constrained")
     for i, p in enumerate(P):
         ax = fig.add_subplot(1, len(P), i + 1, projection="3d")

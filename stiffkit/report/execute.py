@@ -28,7 +28,7 @@ from .html import notebook_to_html
 from .schema import DescriptionError, loads
 from .template import parameters_source, template
 
-__all__ = ["ReportError", "inject", "execute", "run", "read_results", "sha256_of"]
+__all__ = ["ReportError", "inject", "execute", "run", "read_results", "results_of", "sha256_of", "show_outputs"]
 
 
 class ReportError(RuntimeError):
@@ -206,3 +206,24 @@ def results_of(nb: Any) -> dict:
 def read_results(path: str | os.PathLike) -> dict:
     """The results stored in an executed ``REPORT.ipynb``."""
     return results_of(nbformat.read(str(path), as_version=4))
+
+
+def show_outputs(path: str | os.PathLike, match: str) -> None:
+    """Display again, in the current notebook, the outputs of the report cells whose source contains ``match``.
+
+    For the book page that shows a report's tables and figures inline.
+
+    Raises
+    ------
+    ReportError
+        If no code cell of the executed notebook contains ``match``.
+    """
+    from IPython.display import display
+    nb = nbformat.read(str(path), as_version=4)
+    cells = [c for c in nb.cells if c.cell_type == "code" and match in c.source]
+    if not cells:
+        raise ReportError(f"no cell of {path} contains {match!r}")
+    for c in cells:
+        for o in c.get("outputs", []):
+            if o.get("output_type") in ("display_data", "execute_result") and "application/json" not in o["data"]:
+                display(dict(o["data"]), raw=True, metadata=dict(o.get("metadata", {})))

@@ -453,7 +453,7 @@ def loads(source: str) -> dict:
     >>> loads("kind: planar\\narms: [\\n")
     Traceback (most recent call last):
     ...
-    stiffkit.report.schema.DescriptionError: line 3, column 1: YAML syntax error: expected ',' or ']', but got '<stream end>'
+    stiffkit.report.schema.DescriptionError: line 3, column 1: YAML syntax error: expected the node content, but found '<stream end>'
     """
     try:
         doc = yaml.load(source, Loader=_UniqueKeyLoader)
