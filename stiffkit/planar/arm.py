@@ -100,8 +100,10 @@ class Arm:
                 if dx == 0 and dy == 0:
                     raise InvalidParameterError(f"points[{j + 1}]", points[j + 1],
                                                 f"coincides with points[{j}]: link {j} has length 0")
-                L = sp.sqrt(dx**2 + dy**2)
-                L = sp.factor_terms(sp.powdenest(L, force=False))
+                r2 = sp.factor_terms(sp.expand(dx**2 + dy**2))
+                if r2.has(sp.sin, sp.cos):
+                    r2 = sp.trigsimp(r2)
+                L = sp.sqrt(r2)
                 if L.is_positive is False:
                     raise InvalidParameterError(f"links[{j}] length", L, "must be > 0")
                 c, s = sp.cancel(dx / L), sp.cancel(dy / L)
