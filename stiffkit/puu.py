@@ -187,7 +187,7 @@ class PUU3:
             raise InvalidParameterError("l", l, f"must exceed |OA_i - PB_i| = "
                                         f"{np.linalg.norm(q, axis=-1).max():.6g} m so that the "
                                         "home pose d_i = 0 exists")
-        self._home = self.fk(np.zeros(3))
+        self._home = self.fk(np.zeros(3)) + 0.0          # no signed zeros
         self._k_home = (self._home + self.b_vec - self.a_vec) / self.l
 
     # ------------------------------------------------------------------ kinematics

@@ -251,7 +251,7 @@ def test_eigen_extremes_homogenized():
     assert np.all(np.abs(E[:, 0] - w[:, 0]) < 50 * np.finfo(float).eps * w[:, -1])
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40, deadline=None, derandomize=True)
 @given(st.floats(-0.12, 0.12), st.floats(-0.12, 0.12), st.floats(-0.15, 0.15),
        st.floats(math.radians(15), math.radians(75)), st.floats(-0.5, 0.5))
 def test_eigen_extremes_property(x, y, z, alpha, theta):
@@ -262,7 +262,10 @@ def test_eigen_extremes_property(x, y, z, alpha, theta):
         assert np.isnan(E).all()
         return
     w = np.linalg.eigvalsh(m.stiffness(p))
-    np.testing.assert_allclose(E, w[[0, -1]], rtol=1e-9)
+    # 1e-9 relative, except where eigvalsh itself cannot resolve lambda_min that well:
+    # its error is ~eps * lambda_max (condition numbers reach 1e7 at the workspace edge)
+    np.testing.assert_allclose(E[1], w[-1], rtol=1e-12)
+    assert abs(E[0] - w[0]) <= max(1e-9 * w[0], 50 * np.finfo(float).eps * w[-1])
 
 
 @pytest.mark.skipif(not HAVE_NUMBA, reason="numba not installed")
