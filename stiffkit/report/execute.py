@@ -55,7 +55,9 @@ def _client(nb: Any, cwd: str, timeout: int, bar_factory: Any):
     class _Client(NotebookClient):
         """Turns the template's progress lines into a terminal bar instead of notebook output."""
 
-        bars: dict = {}
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            self.bars = {}
 
         def output(self, outs, msg, display_id, cell_index):
             if msg["msg_type"] == "stream" and msg["content"].get("name") == "stderr":

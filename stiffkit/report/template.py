@@ -120,6 +120,9 @@ def _puu3_cells() -> list:
                           "deflections under the load cases at every pose."),
         new_code_cell("res = analysis.puu3(model, DESCRIPTION, progress=rd.progress)\n"
                       "rd.show_puu_poses(res)"),
+        new_markdown_cell("The eigenscrew springs of K at the first pose, drawn about the platform centre "
+                          "(Li & Xu Fig. 9):"),
+        new_code_cell('rd.draw_springs(res["poses"][0]["stiffness"], res["poses"][0]["pose"])\nplt.show()'),
         new_markdown_cell("## Minimum and maximum stiffness maps\n\nThe smallest and largest eigenvalue of K "
                           "over a horizontal section of the workspace (Li & Xu Fig. 7); blank where the pose "
                           "is out of reach."),
