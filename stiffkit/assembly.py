@@ -175,7 +175,7 @@ def invert(M: Matrix, name: str = "matrix") -> Matrix:
     if rank < A.shape[0]:
         _, _, vt = np.linalg.svd(A)
         raise SingularStiffnessError(
-            name, A, f"is singular (rank {rank} < {A.shape[0]}); null direction "
+            name, A, f"is singular to working precision (rank {rank} < {A.shape[0]}); null direction "
             f"{np.array2string(vt[-1], precision=4)}")
     return _symmetrize(np.linalg.inv(A))
 
@@ -399,7 +399,8 @@ def passive_limit(compliance: Matrix, directions: Sequence[Any],
         raise SingularStiffnessError(
             name, C0, f"is rigid along a direction{where} that no passive joint frees, so its "
             "stiffness is infinite there (give a link a Beam or a joint a finite "
-            "stiffness)") from None
+            "stiffness; numerically, 'rigid' means a compliance below double precision of the "
+            "largest one, as next to a near-zero stand-in joint stiffness)") from None
     if N is None:
         return Kred
     if symbolic:
