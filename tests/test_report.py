@@ -26,33 +26,7 @@ from stiffkit.report.execute import sha256_of
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
-SPATIAL = """\
-kind: spatial
-name: three rods at one plate point
-sections:
-  rod: {E: 210 GPa, G: 81 GPa, diameter: 12 mm}
-  flat: {E: 210 GPa, G: 81 GPa, A: 1.2e-4 m^2, Iy: 1.0e-9 m^4, Iz: 4.0e-9 m^4, J: 2.5e-9 m^4, y_axis: [0, 0, 1]}
-arms:
-  - points: [[0, 0, 0], [300 mm, 0, 0]]
-    joints:
-      - {type: R, axis: [0, 0, 1], stiffness: rigid}
-      - {type: R, axis: [0, 0, 1], stiffness: rigid}
-    links: [{section: rod}]
-  - points: [[300 mm, 300 mm, 0], [300 mm, 0, 0]]
-    joints:
-      - {type: R, axis: [0, 0, 1], stiffness: 2e4 N*m/rad}
-      - {type: R, axis: [1, 0, 0], stiffness: passive}
-    links: [{section: flat}]
-  - points: [[300 mm, 0, -300 mm], [300 mm, 0, 0]]
-    joints:
-      - {type: P, axis: [0, 0, 1], stiffness: 1e6 N/m}
-      - {type: R, axis: [0, 1, 0], stiffness: rigid}
-    links: [{section: rod}]
-point: [300 mm, 0, 0]
-loads:
-  - {name: 10 N down, force: [0, 0, -10 N]}
-  - {name: torque, moment: [0, 0, 1 N*m]}
-"""
+SPATIAL = (EXAMPLES / "spatial-three-rods.yaml").read_text()
 
 
 def _run(tmp: Path, name: str, text: str, *extra: str) -> tuple[Path, dict]:

@@ -16,6 +16,7 @@ from stiffkit.report.units import UnitError, parse_quantity
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 FIG5 = (EXAMPLES / "fig5-nagai-liu.yaml").read_text()
 PUU = (EXAMPLES / "puu3-default.yaml").read_text()
+SPATIAL = (EXAMPLES / "spatial-three-rods.yaml").read_text()
 ARM1_LINKS = "    links: [{section: case_I}, {section: case_I}]\n  - points: [[220"
 ARM2_LINKS = "    links: [{section: case_I}, {section: case_I}]\n\npoint"
 
@@ -60,6 +61,10 @@ CASES = [
      "arms[1].links[0].height: must be > 0 (got '-16 mm')"),
     ("negative-joint", edit(FIG5, "joints: [rigid, rigid, rigid]", "joints: [-5 N*m/rad, rigid, rigid]"),
      "arms[0].joints[0]: must be >= 0 (got '-5 N*m/rad'; 0 or 'passive' is a passive joint, 'rigid' a rigid one)"),
+    ("misspelt-joint", edit(FIG5, "joints: [rigid, rigid, rigid]", "joints: [Rigid, rigid, rigid]"),
+     "arms[0].joints[0]: must be 'passive', 'rigid' or a stiffness such as '1e4 N*m/rad' (got 'Rigid')"),
+    ("wrong-type-bool", edit(FIG5, "width: 12 mm", "width: yes"),
+     "sections.case_I.width: must be a length (a number in m or a string such as '16 mm'), not the boolean True"),
     ("coincident-points", edit(FIG5, "[[0 mm, 0 mm], [100 mm, 0 mm]", "[[0 mm, 0 mm], [0 mm, 0 mm]"),
      "arms[0].points[1]: coincides with points[0]: link 0 has length 0"),
     ("unknown-section", edit(FIG5, "{section: case_I}", "{section: case_1}"),
@@ -70,6 +75,13 @@ CASES = [
      "loads[0].force: must hold 2 entries, not 3 (['100 N', '0 N', '0 N'])"),
     ("rigid-mechanism", FIG5.replace("links: [{section: case_I}, {section: case_I}]", "links: [rigid, rigid]"),
      None),
+    ("spatial-joint-type", edit(SPATIAL, "type: P", "type: S"), "arms[2].joints[0].type: must be one of R, P (got 'S')"),
+    ("spatial-axis-unit", edit(SPATIAL, "axis: [1, 0, 0]", "axis: [1 mm, 0, 0]"),
+     "arms[1].joints[1].axis[0]: unit 'mm' is a length, expected a plain number (no unit) (got '1 mm')"),
+    ("spatial-y-axis", edit(SPATIAL, "y_axis: [0, 0, 1]", "y_axis: [0, 1, 0]"),
+     "sections.flat.y_axis: must be perpendicular to the link [0.0, -0.3, 0.0] (cosine -1)"),
+    ("spatial-missing-y-axis", edit(SPATIAL, ", y_axis: [0, 0, 1]", ""),
+     "sections.flat.y_axis: missing: required when Iy != Iz (the section's principal y direction, base frame)"),
     ("puu-angle", edit(PUU, "alpha: 45 deg", "alpha: 95 deg"), "parameters.alpha: must be below 90 deg (got '95 deg')"),
     ("puu-unknown-parameter", edit(PUU, "mu_c:", "mu:"),
      "parameters.mu: unknown key (did you mean 'mu_c'?); allowed here: a, b, l, alpha, theta, K_alpha, mu_c, "

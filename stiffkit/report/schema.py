@@ -159,7 +159,13 @@ def joint_stiffness(path: str, value: Any, kind: str) -> float | str:
         return "rigid"
     if isinstance(value, (dict, list)):
         raise DescriptionError(path, f"must be 'passive', 'rigid' or a stiffness, not {_typename(value)}")
-    x = quantity(path, value, kind)
+    try:
+        x = quantity(path, value, kind)
+    except DescriptionError as exc:
+        if isinstance(value, str) and "cannot read" in exc.reason:
+            raise DescriptionError(path, f"must be 'passive', 'rigid' or a stiffness such as "
+                                         f"'{_EXAMPLE[kind]}' (got {_show(value)})") from None
+        raise
     if x < 0:
         raise DescriptionError(path, f"must be >= 0 (got {_show(value)}; 0 or 'passive' is a passive joint, "
                                      "'rigid' a rigid one)")
@@ -487,7 +493,7 @@ def load(path: str) -> dict:
 FORMAT: list[tuple[str, str, str, str]] = [
     ("kind", "planar | spatial | puu3", "required", "which analysis"),
     ("stiffkit", "integer", "1", "format version"),
-    ("name", "string", "'<kind> mechanism'", "title of the report"),
+    ("name", "string", "KIND mechanism", "title of the report"),
     ("description", "string", "''", "free text shown under the title"),
     ("sections", "mapping NAME: section", "{}", "planar/spatial: named link sections"),
     ("sections.NAME (planar)", "E (Pa) and height, width (m), or E, A (m^2), I (m^4)", "-",

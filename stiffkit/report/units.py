@@ -65,7 +65,7 @@ DIMENSIONS: dict[str, tuple[tuple[int, int, int], str, str]] = {
     "force": (_N, "N", "N, kN"),
     "moment": (_add(_N, _M), "N*m", "N*m"),
     "angle": (_ONE, "rad", "rad, deg"),
-    "dimensionless": (_ONE, "1", "a plain number"),
+    "dimensionless": (_ONE, "1", "no unit"),
     "rot_stiffness": (_add(_N, _M), "N*m/rad", "N*m/rad"),
     "lin_stiffness": (_add(_N, _M, -1), "N/m", "N/m, N/mm"),
 }
@@ -151,11 +151,8 @@ def parse_quantity(value: object, quantity: str) -> float:
         return number            # a number written as a string ("2e11": YAML 1.1 reads it so), SI
     scale, got = parse_unit(unit)
     if got != dim:
-        want = quantity.replace("_", " ")
-        if quantity == "second_moment":
-            want = "second moment of area"
-        elif quantity in ("rot_stiffness", "lin_stiffness"):
-            want = "stiffness in " + si
-        art = "an" if want[0] in "aeiou" else "a"
-        raise UnitError(f"unit {unit!r} is {describe(got)}, expected {art} {want} ({examples})")
+        want = {"second_moment": "a second moment of area", "dimensionless": "a plain number",
+                "rot_stiffness": "a stiffness in " + si, "lin_stiffness": "a stiffness in " + si,
+                "angle": "an angle", "area": "an area"}.get(quantity, "a " + quantity)
+        raise UnitError(f"unit {unit!r} is {describe(got)}, expected {want} ({examples})")
     return number * scale
