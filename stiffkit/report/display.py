@@ -25,6 +25,8 @@ __all__ = ["fmt", "matrix_html", "vector_table", "kv_table", "show", "progress",
 
 #: prefix of the progress lines the executor turns into a terminal progress bar
 PROTOCOL_PREFIX = "\x1bstiffkit-progress "
+#: an off-diagonal entry below ROUND_OFF * sqrt(M_ii M_jj) (a unit-free ratio) is shown as "≈ 0"
+ROUND_OFF = 1e-12
 _PROTOCOL = {"on": False}
 
 
@@ -90,8 +92,19 @@ def matrix_html(M: Any, which: str = "stiffness", caption: str = "") -> str:
     else:
         units, rl, cl = compliance_units(n), [f"{a} ({b})" for a, b in zip(dl, du)], \
             [f"{a} ({b})" for a, b in zip(ll, lu)]
-    rows = [[f"<b>{_e(rl[i])}</b>"] + [fmt(A[i, j], units[i][j]) for j in range(n)] for i in range(n)]
-    return _table([""] + [_e(c) for c in cl], rows, _e(caption), "sk-matrix")
+    d = np.abs(np.diag(A))
+    with np.errstate(invalid="ignore"):
+        tiny = (np.abs(A) <= ROUND_OFF * np.sqrt(np.outer(d, d))) & (np.outer(d, d) > 0)
+    np.fill_diagonal(tiny, False)
+
+    def cell(i, j):
+        if tiny[i, j]:
+            return f'<span title="{A[i, j]:.3e} {_e(units[i][j])}">≈ 0</span>'
+        return fmt(A[i, j], units[i][j])
+    rows = [[f"<b>{_e(rl[i])}</b>"] + [cell(i, j) for j in range(n)] for i in range(n)]
+    note = (" (≈ 0: below 10<sup>-12</sup> √(M<sub>ii</sub> M<sub>jj</sub>), round-off; the value is in the "
+            "tooltip and in the data)") if tiny.any() else ""
+    return _table([""] + [_e(c) for c in cl], rows, _e(caption) + note, "sk-matrix")
 
 
 def vector_table(head: Sequence[str], rows: Iterable[Sequence[Any]], caption: str = "") -> str:
