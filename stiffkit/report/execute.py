@@ -108,6 +108,8 @@ def execute(nb: Any, cwd: str, timeout: int = 900, progress: Any = None) -> Any:
         client.execute(stderr=subprocess.DEVNULL)
     except CellExecutionError as exc:
         raise ReportError(f"the report notebook failed: {exc.ename}: {exc.evalue}") from None
+    except Exception as exc:        # a dead kernel, no python3 kernel, ...: not the user's input
+        raise ReportError(f"the report notebook could not be run: {type(exc).__name__}: {exc}") from None
     return nb
 
 
