@@ -71,6 +71,7 @@ sphinx:
     suppress_warnings:
       - mystnb.unknown_mime_type
       - myst.footnote
+      - ref.python
     html_show_copyright: true
     html_last_updated_fmt: ""
     bibtex_default_style: plain

@@ -27,7 +27,7 @@ a twist).  Then eq. (24) reads ``K t = lambda Delta t``, or
 
 a *symmetric-definite* generalised eigenproblem (``Delta`` symmetric, ``K``
 positive definite) solved by LAPACK ``?sygvd`` through
-:func:`scipy.linalg.eigh`.  Its eigenvectors are ``K``-orthonormal,
+``scipy.linalg.eigh``.  Its eigenvectors are ``K``-orthonormal,
 ``T^T K T = I`` and ``T^T Delta T = diag(mu)``, for repeated eigenvalues
 too.  Hence the eigenscrews ``e_i = Delta t_i`` are mutually reciprocal
 (``e_i^T Delta e_j = 0``, ``i != j``), ``mu_i != 0`` because ``Delta`` is

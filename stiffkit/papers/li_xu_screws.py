@@ -20,8 +20,8 @@ PITCH29_PRINTED = np.array([0.0024, -0.0024, 0.0026, -0.0026, 0.0026, -0.0026])
 
 #: Eq. (29), [w]: column i is the unit eigenscrew w_i.  Rows 3 and 6 are
 #: printed with five entries ("1 1 0 0 0", "0.0024 -0.0024 0 0 0"); the
-#: missing sixth entry is 0 in both (|n_6| = 1 needs n_6z = 0, and eq. (28)
-#: with r_6 = (0, 0, -0.1118) and n_6z = 0 gives m_6z = 0).
+#: missing sixth entry is 0 in both (``|n_6| = 1`` needs ``n_6z = 0``, and eq. (28)
+#: with ``r_6 = (0, 0, -0.1118)`` and ``n_6z = 0`` gives ``m_6z = 0``).
 SCREWS29_PRINTED = np.array([
     [0, 0, 0.8801, -0.8262, -0.0236, -0.0247],
     [0, 0, 0.4749, -0.5634, -0.9997, -0.9997],

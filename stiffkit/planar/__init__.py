@@ -1,6 +1,6 @@
 """The planar engine: Nagai & Liu §III-C-2 (steps 1-6) for planar parallel mechanisms.
 
-Public API: :class:`Beam`, :class:`Arm`, :class:`Mechanism`; the step
+Public API: :class:`~stiffkit.planar.element.Beam`, :class:`~stiffkit.planar.arm.Arm`, :class:`~stiffkit.planar.mechanism.Mechanism`; the step
 functions live in :mod:`.element` (eq. (11), §III-D), :mod:`.transfer`
 (eq. (27)), :mod:`.arm` (eq. (20)) and :mod:`.mechanism` (eqs. (21), (22)).
 

@@ -1,10 +1,10 @@
 """The spatial engine: Nagai & Liu §III-C-1 (steps 1-6) for spatial parallel mechanisms.
 
-Public API: :class:`Beam`, :class:`Joint`, :class:`Arm` (also
-:meth:`Arm.from_dh`), :class:`Mechanism`; the step functions are
-:func:`element_compliance` (eq. (10)), :func:`transfer_matrix` /
-:func:`transfer_compliance` (eq. (19), and eq. (27) for 2x2 input),
-:func:`jacobian_ijT` (eq. (14)) and :func:`module_compliance_eq18`
+Public API: :class:`~stiffkit.spatial.elements.Beam`, :class:`~stiffkit.spatial.elements.Joint`, :class:`~stiffkit.spatial.arm.Arm` (also
+:meth:`~stiffkit.spatial.arm.Arm.from_dh`), :class:`~stiffkit.spatial.mechanism.Mechanism`; the step functions are
+:func:`~stiffkit.spatial.elements.element_compliance` (eq. (10)), :func:`~stiffkit.spatial.transfer.transfer_matrix` /
+:func:`~stiffkit.spatial.transfer.transfer_compliance` (eq. (19), and eq. (27) for 2x2 input),
+:func:`~stiffkit.spatial.transfer.jacobian_ijT` (eq. (14)) and :func:`~stiffkit.spatial.transfer.module_compliance_eq18`
 (eq. (18)); eqs. (20)-(22) are the shared :mod:`stiffkit.assembly`.
 
 Twists are (translation, rotation), wrenches (force, moment), about one

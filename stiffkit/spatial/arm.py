@@ -11,11 +11,11 @@ Step 1 (frames).  The engine writes every element compliance in base-frame
 axes at the joint origin ``O_ij`` -- a legitimate choice of ``Sigma_ij``
 because eqs. (10) and (19) hold for any orientation of the joint frame; the
 D-H frames of the paper are available for an arm built with
-:meth:`Arm.from_dh` (:attr:`Arm.frames`), and the chapter shows that both
+:meth:`Arm.from_dh` (``Arm.frames``), and the chapter shows that both
 choices give the same ``^B C*_ij``.
 
 Step 2 (eq. (10)): ``C*_ij = C*_Jij + C_Li(j-1)`` at ``O_ij``.
-Step 3 (eq. (19)): moved to the reference point (:mod:`.transfer`).
+Step 3 (eq. (19)): moved to the reference point (:mod:`stiffkit.spatial.transfer`).
 Step 4 (eq. (20)): summed (:func:`stiffkit.assembly.arm_sum`).
 Passive joints are kept out of the sum as unit twists and handled by the
 exact limit :func:`stiffkit.assembly.passive_limit` (eq. (22)).
@@ -157,7 +157,7 @@ class Arm:
         Returns
         -------
         Arm
-            With :attr:`frames` the list of the m 4x4 frame poses ``^B T_ij``.
+            With ``frames`` the list of the m 4x4 frame poses ``^B T_ij``.
         """
         dh = bk.sequence("dh", dh)
         kinds = bk.sequence("kinds", kinds)

@@ -3,7 +3,7 @@
 * :meth:`Mechanism.stiffness` -- ``^B K_r`` (eq. (22)): the sum (eq. (21)) of
   the arm stiffnesses, each with its passive joints removed by the exact
   limit (:func:`stiffkit.assembly.passive_limit`).
-* :meth:`Mechanism.stiffness_star` / :meth:`stiffness_by_substitution` --
+* :meth:`Mechanism.stiffness_star` / :meth:`Mechanism.stiffness_by_substitution` --
   the paper's route with passive stiffnesses as symbols ``K_J{i}{j}``
   (symbolic 6x6 inverses: small examples only).
 * :meth:`Mechanism.compliance` -- ``^B K_r^-1``.
