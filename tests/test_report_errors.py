@@ -202,3 +202,19 @@ def test_units(text, quantity, value):
 def test_bad_units(text, quantity):
     with pytest.raises(UnitError):
         parse_quantity(text, quantity)
+
+
+def test_python_dash_m(tmp_path):
+    """The real entry point (``python -m stiffkit``): status and message through a subprocess."""
+    import subprocess
+    import sys
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(FIG5.replace("E: 200 GPa", "E: -200 GPa"))
+    run = subprocess.run([sys.executable, "-m", "stiffkit", "report", str(bad), "-o", str(tmp_path / "r.html")],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 2
+    assert run.stderr == f"stiffkit report: error: {bad}: sections.case_I.E: must be > 0 (got '-200 GPa')\n"
+    ok = subprocess.run([sys.executable, "-m", "stiffkit", "report", str(EXAMPLES / "puu3-default.yaml"), "--check"],
+                        capture_output=True, text=True, timeout=120)
+    assert ok.returncode == 0 and ok.stderr.endswith(": ok\n")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.yaml"]
