@@ -37,6 +37,7 @@ $(NODE_CHECK): tools/browser/package.json tools/browser/package-lock.json
 
 book: venv assets
 	rm -rf _build/html _build/jupyter_execute _build/.doctrees
+	mkdir -p _build/reports
 	$(BIN)/jupyter-book build . $(JB_FLAGS)
 	@echo "The book: $(CURDIR)/_build/html/index.html"
 

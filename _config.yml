@@ -13,6 +13,7 @@ exclude_patterns:
   - web-assets
   - benchmarks
   - examples
+  - "_build/**"
   - node_modules
   - "**.ipynb_checkpoints"
 
@@ -54,6 +55,8 @@ sphinx:
     - sphinx.ext.viewcode
   config:
     html_static_path: [web-assets]
+    # the example reports that chapter 8 writes, served beside the book's pages
+    html_extra_path: [_build/reports]
     mathjax_path: mathjax/tex-chtml.js
     nb_ipywidgets_js:
       widgets/require.js: {}

@@ -16,6 +16,9 @@ parts:
   - caption: Both papers on one machine
     chapters:
       - file: notebooks/07-spatial-procedure
+  - caption: Your own mechanism
+    chapters:
+      - file: notebooks/08-own-mechanism
   - caption: Reference
     chapters:
       - file: book/errata
