@@ -135,8 +135,11 @@ def test_singular_design_compliance_raises_stiffness_returned():
     # type II singular pose of the non-redundant variant (K_J22 = 0), engine
     m3 = nr.fig7_mechanism(0, math.pi / 2, 0, -math.pi / 2, -math.pi / 2, joints=(2e4, 2e4, 2e4, 0),
                            links=nr.nominal_beam())
-    # with flexible links the same pose has a (soft) finite compliance: the links carry it
-    assert np.all(np.linalg.eigvalsh(m3.compliance()) > 0)
+    # flexible links add compliance, never stiffness: the pose stays singular, the stiffness is returned
+    K3 = m3.stiffness()
+    assert np.all(np.isfinite(K3)) and np.linalg.eigvalsh(K3)[0] < 1e-9 * np.max(K3)
+    with pytest.raises(SingularStiffnessError, match="singular"):
+        m3.compliance()
     m3r = nr.fig7_mechanism(0, math.pi / 2, 0, -math.pi / 2, -math.pi / 2, joints=(2e4, 2e4, 2e4, 0))
     assert m3r.stiffness().shape == (3, 3)
     with pytest.raises(SingularStiffnessError):
