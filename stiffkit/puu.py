@@ -22,7 +22,7 @@ eq. (22) imply, see the chapter and ``book/errata/li-xu-3puu.md``):
   that reproduces eq. (22) and eq. (30)), or is the horizontal tangent
   t_i = (-sin(phi_i), cos(phi_i), 0) (``ujoint="tangential"``).  s_{3,i}
   (parallel to s_{4,i}) is perpendicular to s_{2,i} and to the leg, so the
-  constraint couple of eq. (3) is r_i = s_{2,i} x s_{3,i} / |...|, the part of
+  constraint couple of eq. (3) is ``r_i = s_{2,i} x s_{3,i} / norm(...)``, the part of
   k_i perpendicular to s_{2,i}, signed so that k_i . r_i > 0.
 
 Twist (translation, rotation) and wrench (force, moment) at the platform
@@ -106,7 +106,7 @@ class PUU3:
     I_p : float
         Polar second moment of area of a leg (m^4), Table 2.
     stroke : float
-        Half range of each slider: |d_i| <= stroke (m), section 4.
+        Half range of each slider: ``|d_i| <= stroke`` (m), section 4.
     cone : float
         Half angle of the U-joint cone (rad), section 4.  Measured as the
         angle between the leg direction k_i and its direction at home
