@@ -187,7 +187,8 @@ def plot_internal_force(stiffnesses: Sequence[float], curves: Mapping[str, Seque
 
 def matrix_lines(K: Any, names: Sequence[str] = ("x", "y", "θ")) -> str:
     """A 3x3 stiffness as text with its units (N/m, N, N m/rad), 4 significant digits."""
-    K = np.asarray(K, float)
+    K = np.array(K, float)
+    K[np.abs(K) < 1e-12 * np.max(np.abs(K))] = 0.0    # rounding noise of float geometry
     rows = []
     for r in range(3):
         rows.append("  ".join(f"{K[r, c]: .4e}" for c in range(3)))
