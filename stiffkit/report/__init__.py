@@ -6,10 +6,10 @@ validated, turned into a model of the engines, and analysed by executing a
 template notebook; the executed notebook and a self-contained HTML page are
 written.
 
-- :func:`run` -- the whole report (also ``stiffkit report FILE -o OUT.html``).
-- :func:`load` / :func:`loads` -- read and validate a description.
-- :func:`read_results` -- the numbers of an executed report.
-- :class:`DescriptionError` -- bad input, with the key path at fault.
+- :func:`~stiffkit.report.execute.run` -- the whole report (also ``stiffkit report FILE -o OUT.html``).
+- :func:`~stiffkit.report.schema.load` / :func:`~stiffkit.report.schema.loads` -- read and validate a description.
+- :func:`~stiffkit.report.execute.read_results` -- the numbers of an executed report.
+- :class:`~stiffkit.report.schema.DescriptionError` -- bad input, with the key path at fault.
 """
 from .execute import ReportError, read_results, results_of, run, show_outputs
 from .schema import DescriptionError, load, loads

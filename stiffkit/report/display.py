@@ -175,7 +175,7 @@ def eigenscrew_html(es: dict | None) -> str:
 
 
 def show_results(results: dict) -> None:
-    """Attach the results as a JSON output (read back by :func:`stiffkit.report.read_results`)."""
+    """Attach the results as a JSON output (read back by :func:`stiffkit.report.execute.read_results`)."""
     from IPython.display import display
     from .analysis import jsonable
     display({"application/json": jsonable(results), "text/plain": "(machine-readable results)"},
