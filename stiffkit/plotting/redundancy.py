@@ -127,6 +127,7 @@ def draw_pose_ellipses(items: Sequence[tuple[Any, Any]], ax: plt.Axes | None = N
         draw_fig7(base_mechanism, ax=ax, angles=False, legend=False)
         for art in list(ax.lines) + list(ax.patches) + list(ax.texts):
             art.set_alpha(0.25)
+            art.set_clip_on(True)       # labels stay inside when the caller zooms in
     centres = np.array([[float(v) for v in m.point] for m, _ in items])
     eig = [stiffness_ellipse_axes(K)[0] for _, K in items]
     wmax = max(e[0] for e in eig)
