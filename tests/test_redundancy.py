@@ -196,3 +196,13 @@ def test_bad_input():
         nr.closed_form(method="guess")
     with pytest.raises(InvalidParameterError, match="offsets"):
         nr.pin_statics(nr.fig7_mechanism(), (0, 0))
+
+
+def test_geometry_candidates_two_placements():
+    c = nr.geometry_candidates()
+    assert [x["end"] for x in c] == [1, -1]
+    assert c[0]["d"] == 0 and sp.cancel(c[1]["d"] - S["L_T"] * S["L2"] / S["L1"]) == 0
+    assert _diff(c[0]["K"], nr.corrected_eq36()) == ZERO
+    assert all(sp.cancel(x["K"][1, 2] - nr.PRINTED_EQ36[1, 2]) != 0 for x in c)
+    k = sp.Symbol("k", positive=True)
+    assert all(x["K"][1, 2].subs({a: k for a in ACT}) == 0 for x in c)

@@ -41,6 +41,17 @@ the printed eq. (36) and the printed pose (``theta11 = 0``, ``theta12 = pi/2``,
   ``O21 = (-L_T/2 - L1, L2)`` (:func:`base_positions`).  Arm 1 hangs below
   the right end of the plate, arm 2 above its left end.
 
+* **The one other solution.**  The coefficient equations also admit ``r_y != 0``:
+  with the pose's link directions, the five entries (1,1), (1,2), (1,3),
+  (2,2), (3,3) are reproduced by exactly two placements
+  (:func:`geometry_candidates`): ours (``P`` at the plate centre, arm 1 at the
+  ``+x`` end) and one with the arms swapped and ``P`` off the plate, at
+  ``L_T L2 / L1`` above its line.  We reject the second: the reference point
+  of the paper is the origin of the top-plate frame, on the plate, and a
+  distance tied to ``L2/L1`` has no reason to be chosen; its (2,3) entry,
+  ``L_T (-K_J11 + K_J12 + K_J21 - K_J22)/(2 L1^2)``, also shares no term with
+  the print, while ours shares ``+K_J11``.  Neither reproduces the printed (2,3).
+
 With these, the stiffness (eq. (22), rigid links) is eq. (36) in five of its
 six independent entries; the printed (2,3) entry ``L_T (K_J11 + K_J22)/(2 L1^2)``
 is a misprint for ``L_T (K_J11 + K_J12 - K_J21 - K_J22)/(2 L1^2)``
@@ -70,7 +81,7 @@ __all__ = [
     "SYMBOLS", "PAPER_POSE", "NOMINAL", "PRINTED_EQ36", "corrected_eq36", "ACTUATORS",
     "nominal_beam", "plate_joints", "base_positions", "fig7_mechanism", "fig7_mechanism_at",
     "pose_angles", "symbolic_links", "closed_form", "rigid_limit", "entry_comparison",
-    "pin_statics", "plate_tension", "redistribute",
+    "pin_statics", "plate_tension", "redistribute", "geometry_candidates",
 ]
 
 #: Symbols of §V: lengths, actuator and passive joint stiffnesses, pose.
@@ -414,6 +425,44 @@ def closed_form(pose: dict[str, Any] | None = None, *, flexible: bool = True,
     rigid = [rigid_limit(K) for K in arm_k] if flexible else arm_k
     out["arm_rigid"] = rigid
     out["rigid"] = assembly.cancel_entries(rigid[0] + rigid[1])
+    return out
+
+
+def geometry_candidates() -> list[dict[str, Any]]:
+    """Every placement consistent with the printed pose that reproduces five entries of eq. (36).
+
+    Links point as the pose says (both links i1 along +x, link 12 up, link 22
+    down, rigid); the plate is horizontal (``phi = 0``) with its joints at
+    ``x = +-L_T/2``; arm 1 holds the ``+x`` end (``end = +1``) or the ``-x``
+    end (``end = -1``); ``P`` is at height ``d`` above the plate's line
+    (a symbol).  For each ``end`` the equations "entries (1,1), (1,2), (1,3),
+    (2,2), (3,3) equal the print, for all stiffnesses" are solved for ``d``
+    (joint-space method, :mod:`stiffkit.jointspace`).
+
+    Returns
+    -------
+    list of dict
+        ``end``, ``d`` (sympy), ``K`` (the 3x3 stiffness at that ``d``) for the
+        solutions; the (2,3) entry is ``K[1, 2]``.
+    """
+    from .. import jointspace
+
+    s = SYMBOLS
+    L1, L2, LT = s["L1"], s["L2"], s["L_T"]
+    K = [s[k] for k in ("K_J11", "K_J12", "K_J21", "K_J22")]
+    d = sp.Symbol("d", real=True)
+    out = []
+    for end in (1, -1):
+        a1, a2 = end * LT / 2, -end * LT / 2
+        arm1 = Arm([(a1 - L1, -L2), (a1, -L2), (a1, 0)], [K[0], K[1], 0], [None, None])
+        arm2 = Arm([(a2 - L1, L2), (a2, L2), (a2, 0)], [K[2], K[3], 0], [None, None])
+        M = jointspace.stiffness(Mechanism([arm1, arm2], (0, d)))
+        eqs = []
+        for r, c in ((0, 0), (0, 1), (0, 2), (1, 1), (2, 2)):
+            num = sp.numer(sp.together(sp.cancel(M[r, c] - PRINTED_EQ36[r, c])))
+            eqs += sp.Poly(sp.expand(num), *K).coeffs()
+        for sol in sp.solve(eqs, d, dict=True):
+            out.append(dict(end=end, d=sol[d], K=M.subs(d, sol[d]).applyfunc(sp.factor)))
     return out
 
 
