@@ -2,7 +2,7 @@
 
 This is the *second*, independent method that Nagai & Liu compare their
 procedure with (§III-D condition 1, §V eq. (36)); see also Gosselin (1990) and
-Tsai (1999, ch. 10).  It models the links as rigid and every actuated joint as
+Tsai (1999).  It models the links as rigid and every actuated joint as
 a torsional spring, and shares no compliance formula with the planar engine
 (:mod:`stiffkit.planar`): it is pure kinematics of the rigid mechanism.
 
