@@ -9,6 +9,7 @@ parts:
     chapters:
       - file: notebooks/02-planar-procedure
       - file: notebooks/03-finite-elements
+      - file: notebooks/04-force-redundancy
   - caption: The 3-PUU machine (Li and Xu)
     chapters:
       - file: notebooks/05-puu-stiffness

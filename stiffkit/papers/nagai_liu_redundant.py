@@ -340,7 +340,7 @@ def symbolic_links() -> list[Beam]:
 
     The moduli enter through their inverses so that the rigid-link limit is
     the substitution ``e_ij = 0`` after cancelling (no 1e12 stand-in, no
-    ``sympy.limit``); :func:`display_moduli` writes ``E_ij`` back.
+    ``sympy.limit``); ``display_moduli`` writes ``E_ij`` back.
     """
     return [Beam(1 / e, A, I) for (e, A, I) in (_LINK_SYMS[n] for n in ("11", "12", "21", "22"))]
 
@@ -498,7 +498,7 @@ def pin_statics(mechanism: Mechanism, offsets: Any = (0, 0, 0, 0), wrench: Any =
 
     Each arm ends in a passive joint, so it acts on the plate by a force at its
     plate joint only.  Its stiffness there, ``K_pin_i`` (2x2, links and
-    actuators, from :meth:`~stiffkit.planar.Mechanism.arm_stiffness` about
+    actuators, from :meth:`~stiffkit.planar.mechanism.Mechanism.arm_stiffness` about
     the plate joint), and the free displacement of the plate joint caused by
     the offsets ``dq0`` of its actuators (rigid kinematics, springs unloaded),
     ``dp0_i = sum_j dq0_ij z x (O_i3 - O_ij)``, give by superposition the force
