@@ -6,8 +6,7 @@ PY     := $(BIN)/python
 STAMP  := $(VENV)/.installed
 ASSETS := web-assets/.versions
 NODE_CHECK := tools/browser/node_modules/playwright-core/package.json
-JB_FLAGS := -W -n --keep-going --builder html
-NBVAL  := --nbval-lax --nbval-current-env --nbval-sanitize-with .nbval-sanitize.cfg
+NBVAL  := --nbval-lax --nbval-current-env --nbval-sanitize-with .nbval-sanitize.cfg --nbval-cell-timeout=300
 
 .PHONY: venv assets browser-deps book test unit nbval browser-check benchmarks clean
 
@@ -36,9 +35,7 @@ $(NODE_CHECK): tools/browser/package.json tools/browser/package-lock.json
 	touch $@
 
 book: venv assets
-	rm -rf _build/html _build/jupyter_execute _build/.doctrees
-	mkdir -p _build/reports
-	$(BIN)/jupyter-book build . $(JB_FLAGS)
+	tools/build_book.sh
 	@echo "The book: $(CURDIR)/_build/html/index.html"
 
 unit: venv

@@ -19,7 +19,7 @@ exclude_patterns:
 
 execute:
   execute_notebooks: force
-  timeout: 600
+  timeout: 120   # the slowest cell takes about 10 s; a hang must fail fast (tools/build_book.sh retries)
   allow_errors: false
   stderr_output: remove-warn
 

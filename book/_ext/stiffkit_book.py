@@ -3,7 +3,9 @@
 - Drop duplicated inline scripts: with Jupyter Book 1.0.4 some extensions
   register their inline configuration twice, and a second ``const``
   declaration is a script error in the browser.
+- Collect garbage after each document is read (see ``_collect_garbage``).
 """
+import gc
 
 
 def _dedupe_scripts(app, pagename, templatename, context, doctree):
@@ -18,6 +20,13 @@ def _dedupe_scripts(app, pagename, templatename, context, doctree):
     context["script_files"][:] = unique  # in place: other handlers hold this list
 
 
+def _collect_garbage(app, doctree):
+    # finalise the previous notebook's kernel client before the next kernel starts, so that
+    # no socket of the old one is closed later under a reused file descriptor
+    gc.collect()
+
+
 def setup(app):
     app.connect("html-page-context", _dedupe_scripts, priority=999)
+    app.connect("doctree-read", _collect_garbage)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
