@@ -77,6 +77,7 @@ __all__ = [
     "invert",
     "joint_compliance",
     "arm_sum",
+    "stiffness_sum",
     "parallel_sum",
     "passive_limit",
     "passive_limit_substitute",
@@ -256,6 +257,34 @@ def arm_sum(modules: Sequence[Matrix], name: str = "modules") -> Matrix:
     for j, M in enumerate(modules[1:], start=1):
         total = total + as_matrix(f"{name}[{j}]", M, symbolic, n)
     return total
+
+
+def stiffness_sum(stiffnesses: Sequence[Matrix]) -> Matrix:
+    """Stiffness of arms in parallel from their stiffnesses, eq. (21) after eq. (22).
+
+    The form both engines use once each arm's passive joints are removed
+    (:func:`passive_limit`): ``^B K_r = sum_i K_i``.
+
+    Parameters
+    ----------
+    stiffnesses : sequence of (n, n) ndarray or sympy.Matrix
+        The arm stiffnesses, all numeric or any symbolic.
+
+    Returns
+    -------
+    (n, n) ndarray or sympy.Matrix
+        Entries cancelled one by one when symbolic; symmetrised (its round-off
+        asymmetry removed) when numeric.
+    """
+    stiffnesses = list(stiffnesses)
+    if not stiffnesses:
+        raise InvalidParameterError("stiffnesses", stiffnesses, "must hold at least one matrix")
+    total = stiffnesses[0]
+    for K in stiffnesses[1:]:
+        total = total + K
+    if isinstance(total, sp.MatrixBase):
+        return cancel_entries(total)
+    return 0.5 * (total + total.T)
 
 
 def parallel_sum(compliances: Sequence[Matrix], name: str = "compliances") -> Matrix:

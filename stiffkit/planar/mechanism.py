@@ -112,13 +112,7 @@ class Mechanism:
         SingularStiffnessError
             If an arm is rigid along some direction (infinite stiffness).
         """
-        total = None
-        for i in range(len(self.arms)):
-            K = self.arm_stiffness(i)
-            total = K if total is None else total + K
-        if isinstance(total, sp.MatrixBase):
-            return assembly.cancel_entries(total)
-        return total
+        return assembly.stiffness_sum(self.arm_stiffness(i) for i in range(len(self.arms)))
 
     def stiffness_by_substitution(self) -> sp.Matrix:
         """Eq. (22) the paper's way: ``^B K*_r`` with ``K_JPij -> 0`` after cancelling."""

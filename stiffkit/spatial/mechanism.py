@@ -113,13 +113,7 @@ class Mechanism:
         SingularStiffnessError
             If an arm is rigid along some direction (infinite stiffness).
         """
-        total = None
-        for i in range(len(self.arms)):
-            K = self.arm_stiffness(i)
-            total = K if total is None else total + K
-        if isinstance(total, sp.MatrixBase):
-            return assembly.cancel_entries(total)
-        return 0.5 * (total + total.T)
+        return assembly.stiffness_sum(self.arm_stiffness(i) for i in range(len(self.arms)))
 
     def compliance(self):
         """``^B K_r^-1`` (6x6): m/N, 1/N, rad/(N m) blocks.
