@@ -34,6 +34,7 @@ __all__ = [
     "check_stiffness",
     "check_compliance",
     "check_array",
+    "check_instances",
 ]
 
 
@@ -177,3 +178,17 @@ def check_array(name: str, value: Any, shape: tuple[int | None, ...],
     if np.isnan(arr).any():
         raise InvalidParameterError(name, value, "must not contain NaN")
     return arr
+
+
+def check_instances(name: str, items: Any, cls: type) -> list:
+    """A non-empty sequence whose every item is a ``cls``, as a list.
+
+    Used for the arms of a mechanism: ``check_instances("arms", arms, Arm)``
+    names ``arms[i]`` when one item is of the wrong type.
+    """
+    if isinstance(items, (cls, str, bytes)) or not hasattr(items, "__len__") or len(items) == 0:
+        raise InvalidParameterError(name, items, f"must be a non-empty sequence of {cls.__name__}")
+    for i, item in enumerate(items):
+        if not isinstance(item, cls):
+            raise InvalidParameterError(f"{name}[{i}]", item, f"must be of type {cls.__name__}")
+    return list(items)

@@ -86,3 +86,14 @@ def test_check_array_shapes():
         check_array("p", [1, np.nan, 3], (3,))
     with pytest.raises(InvalidParameterError, match="real numbers"):
         check_array("p", ["a", "b", "c"], (3,))
+
+
+def test_check_instances_names_the_item():
+    from stiffkit.checks import check_instances
+
+    assert check_instances("xs", (1, 2), int) == [1, 2]
+    with pytest.raises(InvalidParameterError, match=r"^xs\[1\] = 'a': must be of type int"):
+        check_instances("xs", [1, "a"], int)
+    for bad in ([], 3, "ab"):
+        with pytest.raises(InvalidParameterError, match="^xs = .*non-empty sequence of int"):
+            check_instances("xs", bad, int)

@@ -17,6 +17,7 @@ import numpy as np
 import sympy as sp
 
 from .. import assembly
+from ..checks import check_instances
 from ..checks import check_real, is_symbolic
 from ..errors import InvalidParameterError, SingularStiffnessError
 from .arm import Arm, passive_symbol
@@ -44,12 +45,7 @@ class Mechanism:
     """
 
     def __init__(self, arms: Sequence[Arm], point: Sequence[Any] | None = None):
-        if isinstance(arms, Arm) or not hasattr(arms, "__len__") or len(arms) == 0:
-            raise InvalidParameterError("arms", arms, "must be a non-empty sequence of Arm")
-        for i, a in enumerate(arms):
-            if not isinstance(a, Arm):
-                raise InvalidParameterError(f"arms[{i}]", a, "must be an Arm")
-        self.arms = list(arms)
+        self.arms = check_instances("arms", arms, Arm)
         if point is None:
             point = self.arms[0].points[-1]
         if isinstance(point, (str, bytes)) or not hasattr(point, "__len__") or len(point) != 2:

@@ -16,6 +16,7 @@ import numpy as np
 import sympy as sp
 
 from .. import assembly
+from ..checks import check_instances
 from ..errors import InvalidParameterError
 from . import _backend as bk
 from .arm import Arm, passive_symbol
@@ -51,12 +52,7 @@ class Mechanism:
     """
 
     def __init__(self, arms: Sequence[Arm], point: Any = None):
-        if isinstance(arms, Arm) or not hasattr(arms, "__len__") or len(arms) == 0:
-            raise InvalidParameterError("arms", arms, "must be a non-empty sequence of Arm")
-        for i, a in enumerate(arms):
-            if not isinstance(a, Arm):
-                raise InvalidParameterError(f"arms[{i}]", a, "must be an Arm")
-        self.arms = list(arms)
+        self.arms = check_instances("arms", arms, Arm)
         if point is None:
             point = self.arms[0].points[-1]
         self.point = bk.as_vector("point", point)
