@@ -46,9 +46,11 @@ Examples
 >>> K0 = pl.tangent_stiffness(m, m.home())                 # zero load: Li & Xu's K = J^T chi J
 >>> bool(np.allclose(K0, m.stiffness(m.home()), rtol=1e-12, atol=1e-12 * np.abs(K0).max()))
 True
->>> eq = pl.equilibrium(m, m.home(), [0.0, 0.0, -20.0, 0.0, 0.0, 0.0])
->>> np.round(1e9 * eq.displacement[2], 3)                  # nm, down
-np.float64(-0.088)
+>>> w = [20.0, 0.0, 0.0, 0.0, 0.0, 0.0]                    # Li & Xu's f_x = 20 N
+>>> np.round(1e3 * pl.equilibrium(m, m.home(), w).x[[0, 4]], 4)   # x (mm) and tilt about y (mrad)
+array([0.399 , 3.5625])
+>>> np.round(1e3 * m.displacement(m.home(), w)[[0, 4]], 4)        # the linear model
+array([0.3952, 3.533 ])
 """
 from __future__ import annotations
 
