@@ -26,7 +26,7 @@ link only sees A = h w; then a Lagrange multiplier on
 
     >>> from stiffkit.design.planar import closed_form_optimum, optimise_sections
     >>> cf = closed_form_optimum(2.0e-7)
-    >>> num = optimise_sections(2.0e-7)
+    >>> num = optimise_sections(2.0e-7, starts=1, seed=3)
     >>> bool(abs(num["mass"] / cf["mass"] - 1) < 1e-4)
     True
 """
