@@ -411,16 +411,35 @@ def _null(A, scale_rows=True):
 def _condensed(model, H, G):
     """Tangent stiffness on the plate dofs (0..2): the energy Hessian on the constraint surface, condensed.
 
+    A plate dof that appears in no constraint and no energy term (its column of ``G`` and its row of
+    ``H`` are exactly zero: the plate turning on passive joints that all sit at the point) is free
+    exactly: its row and column of ``K_T`` are exact zeros and the others are condensed without it (a
+    numerical null space would mix it with the other dofs and leave round-off, e.g. -5e-9 N m/rad).
+    """
+    free = [j for j in range(3) if not np.any(G[:, j]) and not np.any(H[j, :])]
+    if not free:
+        return _condensed_on(H, G, 3)
+    keep = np.array([j for j in range(H.shape[0]) if j not in free])
+    Kk, pd = _condensed_on(H[np.ix_(keep, keep)], G[:, keep], 3 - len(free))
+    K = np.zeros((3, 3))
+    plate = [j for j in range(3) if j not in free]
+    K[np.ix_(plate, plate)] = Kk
+    return K, pd
+
+
+def _condensed_on(H, G, npl):
+    """:func:`_condensed` on the first ``npl`` dofs (the plate's).
+
     Null-space method: ``Z`` spans the motions the constraints allow (dependent constraint rows, e.g. a
-    rigid link between two welded joints, are fine), ``B = Z[:3]`` maps them to the plate pose, ``W`` spans
+    rigid link between two welded joints, are fine), ``B = Z[:npl]`` maps them to the plate pose, ``W`` spans
     the internal motions (plate held) and ``V`` a complement with ``B V = I``; then
     ``K_T = V^T Hz V - V^T Hz W (W^T Hz W)^-1 W^T Hz V`` with ``Hz = Z^T H Z``. Also returns whether the
     internal part ``W^T Hz W`` is positive definite.
     """
     Z = _null(G)
     Hz = Z.T @ H @ Z
-    B = Z[:3, :]
-    if np.linalg.matrix_rank(B, tol=1e-10) < 3:
+    B = Z[:npl, :]
+    if np.linalg.matrix_rank(B, tol=1e-10) < npl:
         raise SingularStiffnessError("stiffness of the loaded mechanism", "plate",
                                      "is infinite along a direction: the constraints fix the plate there")
     V = np.linalg.pinv(B)

@@ -130,7 +130,9 @@ def test_free_plate_rotation():
     # rotation held), a moment there has none
     m = nl.fig5_mechanism(nl.section("I"), [2e4, 0, 0, 3e4, 0, 0])
     KT = loaded.tangent_stiffness(m, [0.0, -100.0, 0.0])
-    assert KT[2, 2] == pytest.approx(0.0, abs=1e-9 * np.abs(KT).max())
+    # exactly free: the plate's rotation is in no constraint and no energy term (not round-off)
+    for K in (KT, loaded.tangent_stiffness(m), loaded.tangent_stiffness(m, [0.0, 0.0, 0.0])):
+        assert np.all(K[2, :] == 0.0) and np.all(K[:, 2] == 0.0)
     assert _rel(KT[:2, :2], m.stiffness()[:2, :2]) < 1e-3
     with pytest.raises(InvalidParameterError, match="free motion of the unloaded plate"):
         loaded.equilibrium(m, [0.0, 0.0, 1.0])
