@@ -1,4 +1,6 @@
 """Every chapter's slider panel: constructs without a kernel, responds, full labels, frame budget per page."""
+import dataclasses
+import json
 import re
 from pathlib import Path
 
@@ -64,18 +66,58 @@ def test_labels_in_full_with_units(built, key):
             assert re.search(r"\((mm|m|deg|N/m|m/N|N m/rad)[;)]", c.label), c.label
 
 
-def test_players_within_budget_and_offline(built):
+def _coarse(panel):
+    """The panel's controls with each slider at its default and its farthest end only (one choice besides the
+    default), and the grid limit that keeps the panel's mode: the same frame logic, a few frames."""
+    controls = []
+    for c in panel.controls:
+        if c.options is not None:
+            other = next(o for o in reversed(c.options) if o != c.default)
+            controls.append(dataclasses.replace(c, options=(c.default, other)))
+        else:
+            far = c.max if abs(c.max - c.default) >= abs(c.min - c.default) else c.min
+            controls.append(dataclasses.replace(c, frames=(far,)))
+    one = frame_grid(panel.controls, panel.grid_limit).mode == "one-at-a-time"
+    return tuple(controls), (1 if one else panel.grid_limit)
+
+
+def _frame_bytes(html):
+    return [len(m) for m in re.findall(r'"data:image/[a-z]+;base64,[^"]*"', html)]
+
+
+def test_players_render_offline_every_slider_moves_and_budget_estimate(built):
+    """Each chapter's player rendered for real (player format and resolution) on a coarse grid: every slider
+    at its farthest end changes the frame or its numbers; the page's full player, estimated from its largest
+    rendered frame, stays within the budget.  The budget is checked exactly on the built pages by the browser
+    check (rule ``budget`` of tools/browser/rules.mjs), which sees every player of the page."""
     pages = {}
     for (ch, k), panel in built.items():
-        html = panel.player()
-        grid = frame_grid(panel.controls, panel.grid_limit)
+        full = frame_grid(panel.controls, panel.grid_limit)
+        saved = panel.controls, panel.grid_limit, panel._player
+        panel.controls, panel.grid_limit = _coarse(panel)
+        try:
+            grid = frame_grid(panel.controls, panel.grid_limit)
+            assert grid.mode == full.mode
+            html = panel.player()
+        finally:
+            panel.controls, panel.grid_limit, panel._player = saved
         assert f"Precomputed: {len(grid.frames)} frames" in html
         assert not re.search(r"https?://", html)
         assert html.count('type="range"') == len(panel.controls)
-        frames = sum(len(m) for m in re.findall(r'"data:image/[a-z]+;base64,[^"]*"', html))
-        pages[ch] = pages.get(ch, 0) + frames
+        d = json.loads(re.search(r"D=(\{.*?\});\n", html, re.S).group(1))
+        f0 = grid.frames.index(grid.defaults)
+        for i, c in enumerate(panel.controls):             # each slider (or choice) alone at its other value
+            f = list(grid.defaults)
+            f[i] = 1 - grid.defaults[i]
+            m = d["key"][",".join(map(str, f))]
+            moved = d["frame_image"][m] != d["frame_image"][f0] or (
+                d["numbers"] is not None and d["numbers"][m] != d["numbers"][f0])
+            assert moved, f"chapter {ch}: {c.name} at {grid.values[i][f[i]]} changes neither the frame nor the numbers"
+        frames = _frame_bytes(html)
+        pages[ch] = pages.get(ch, 0) + max(frames) * (len(full.frames) + 1)   # + the <img> of the default frame
+    assert panel.kwargs == {c.name: c.default for c in panel.controls}        # the live state is back
     for ch, size in pages.items():
-        assert size <= BUDGET, f"chapter {ch}: {size} bytes of frames"
+        assert size <= BUDGET, f"chapter {ch}: about {size} bytes of frames"
 
 
 def test_static_figures_still_work():
