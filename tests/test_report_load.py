@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import scipy.linalg
 
 from stiffkit import loaded
 from stiffkit.cli import main
@@ -211,6 +212,58 @@ def test_load_beyond_the_limit_point_is_a_warning_not_a_crash(tmp_path):
     r2 = analysis.loaded_case(build(d2), d2)
     assert r2["status"] == "ok"
     assert r2["limit_factor"] == pytest.approx(10 * f, rel=1e-3)
+
+
+# ----------------------------------------------------------------------------- the 3-PUU
+def _puu_desc(wrench, pose="home"):
+    """The puu3 example with a load block in the normalised form ``loaded_case`` reads (the schema of
+    this version does not read a puu3 ``load`` block yet: it is added to the normalised description)."""
+    d = loads(PUU)
+    d["load"] = {"wrench": list(map(float, wrench)), "pose": pose}
+    return d
+
+
+def test_puu3_loaded_case_equals_the_package_called_directly():
+    from stiffkit.puu import loaded as puu_loaded
+    w = [20.0, 0.0, 0.0, 0.0, 0.0, 0.0]                  # Li & Xu's 20 N
+    d = _puu_desc(w)
+    model = build(d)
+    r = analysis.loaded_case(model, d)
+    home = model.home()
+    eq = puu_loaded.equilibrium(model, home, w)
+    K = model.stiffness(home)
+    lin = np.linalg.solve(K, w)
+    assert r["status"] == "ok" and r["reason"] == "" and r["elements"] is None
+    np.testing.assert_allclose(r["pose"], home, rtol=0, atol=0)
+    np.testing.assert_allclose(r["deformed"], eq.x, rtol=1e-12, atol=0)
+    np.testing.assert_allclose(r["tangent"], eq.tangent, rtol=1e-12, atol=0)
+    np.testing.assert_allclose(r["stiffness"], K, rtol=1e-12, atol=0)
+    np.testing.assert_allclose(r["linear"], lin, rtol=1e-9, atol=1e-12 * np.abs(lin).max())
+    assert r["iterations"] == eq.iterations
+    lam = scipy.linalg.eigh(eq.tangent, K, eigvals_only=True)
+    np.testing.assert_allclose(r["stiffness_ratios"], lam, rtol=1e-9)
+    assert r["stiffness_difference"] == pytest.approx(np.max(np.abs(lam - 1)), rel=1e-9)
+    assert r["size"] == model.l
+    s = np.array([1.0] * 3 + [model.l] * 3)
+    assert r["displacement_difference"] == pytest.approx(
+        np.linalg.norm((eq.x - lin) * s) / np.linalg.norm(lin * s), rel=1e-6)
+    # the tilt under f_x: the plate's soft directions change by over 5 % already at 20 N (a warning)
+    assert r["stiffness_difference"] > 0.05
+    assert r["limit_factor"] == pytest.approx(puu_loaded.limit_load_factor(model, home, w, max_factor=100.0),
+                                              rel=1e-9)
+    assert 50 < r["limit_factor"] < 100                   # the fold of the tilt near 1.7 kN
+    assert any(x["message"].startswith("the tangent stiffness") for x in plausibility.loaded_warnings(r))
+
+
+def test_puu3_loaded_case_at_a_pose_and_beyond_the_limit():
+    p = [0.02, 0.0, -0.24]
+    d = _puu_desc([0.0, 0.0, -200.0, 0.0, 0.0, 0.0], p)
+    r = analysis.loaded_case(build(d), d, limit=False)
+    assert r["status"] == "ok" and r["pose"] == p and r["limit_factor"] is None
+    d = _puu_desc([3000.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    r = analysis.loaded_case(build(d), d)
+    assert r["status"] == "limit" and r["tangent"] is None and 0.4 < r["limit_factor"] < 0.7
+    assert r["reason"].startswith("the load is beyond the first limit point at load factor")
 
 
 # ----------------------------------------------------------------------------- the page (a kernel)

@@ -187,7 +187,7 @@ def _size(desc: dict) -> float:
 
 
 def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
-    """The loaded case of a planar description (key ``load``) beside the linear result.
+    """The loaded case of a planar or 3-PUU description (key ``load``) beside the linear result.
 
     The deformed equilibrium and the tangent stiffness come from :mod:`stiffkit.loaded`
     (geometrically nonlinear, corotational beam elements); the linear result is ``C w`` and ``K``.
@@ -228,12 +228,66 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
 
     The 0.5 mm tip deflection hardly changes the deflection, but it rotates the stiff axial direction:
     an axial push on the bent cantilever now bends it (the ratios 0.927 and 1.079).
+
+    For a ``puu3`` description (``mech`` the :class:`~stiffkit.puu.PUU3`), ``desc["load"]`` is
+    ``{"wrench": (6,) N, N·m, "pose": "home" or (3,) m}`` and the loaded case is that of
+    :mod:`stiffkit.puu.loaded` (Li & Xu's joint-space springs, exact kinematics, Chen & Kao's tangent
+    stiffness): the same keys with 6-vectors (twist: m, rad) and 6x6 matrices, ``pose`` (3,) m,
+    ``elements`` None and ``size`` the leg length ``l`` (the length of the rotations in the norms).
+
+    >>> from stiffkit.puu import PUU3
+    >>> r = loaded_case(PUU3(), {"kind": "puu3", "load": {"wrench": [20, 0, 0, 0, 0, 0], "pose": "home"}},
+    ...                 limit=False)
+    >>> r["status"], round(r["stiffness_difference"], 4), round(r["displacement_difference"], 4)
+    ('ok', 0.315, 0.0085)
     """
     from .. import loaded
     from ..errors import ConvergenceError, LimitLoadError
     ld = desc.get("load")
     if ld is None:
         return None
+    if desc.get("kind") == "puu3":
+        from ..puu import loaded as puu_loaded
+        w = np.asarray(ld["wrench"], float)
+        pose = mech.home() if ld.get("pose", "home") == "home" else np.asarray(ld["pose"], float)
+        K = np.asarray(mech.stiffness(pose), float)
+        C, _ = _compliance(K, lambda: assembly.invert(K, "stiffness of PUU3"))
+        lin = deflections(K, C, [{"name": "load", "wrench": w.tolist()}])[0]["twist"]
+        out = {"wrench": w.tolist(), "pose": pose.tolist(), "elements": None, "status": "ok", "reason": "",
+               "linear": lin, "deformed": None, "iterations": None, "stiffness": K.tolist(), "tangent": None,
+               "displacement_difference": None, "component_difference": None, "stiffness_ratios": None,
+               "stiffness_difference": None, "size": float(mech.l), "limit_factor": None,
+               "limit_search": LIMIT_SEARCH if limit else None}
+        try:
+            eq = puu_loaded.equilibrium(mech, pose, w)
+        except LimitLoadError as exc:
+            out.update(status="limit", limit_factor=exc.factor,
+                       reason=f"the load is beyond the first limit point at load factor {exc.factor:.4g}: "
+                              "there is no stable equilibrium under it (a buckling-type limit)")
+            return out
+        except ConvergenceError as exc:
+            out.update(status="no-convergence", reason=f"the deformed equilibrium was not found: {exc.reason}")
+            return out
+        KT = np.asarray(eq.tangent, float)
+        d = eq.displacement
+        lam = _stiffness_ratios(K, KT)
+        out.update(deformed=d.tolist(), iterations=int(eq.iterations), tangent=KT.tolist(),
+                   stiffness_ratios=lam,
+                   stiffness_difference=None if lam is None else float(max(abs(x - 1.0) for x in lam)))
+        if lin is not None:
+            dl = np.asarray(lin, float)
+            scale = np.array([1.0, 1.0, 1.0] + [out["size"]] * 3)
+            n_lin = float(np.linalg.norm(dl * scale))
+            if n_lin > 0:
+                out["displacement_difference"] = float(np.linalg.norm((d - dl) * scale) / n_lin)
+            out["component_difference"] = [None if dl[i] == 0 else float((d[i] - dl[i]) / dl[i])
+                                           for i in range(6)]
+        if limit:
+            try:
+                out["limit_factor"] = float(puu_loaded.limit_load_factor(mech, pose, w, max_factor=LIMIT_SEARCH))
+            except (InvalidParameterError, ConvergenceError):
+                out["limit_factor"] = None
+        return out
     w = np.asarray(ld["wrench"], float)
     n = int(ld["elements"])
     K = np.asarray(mech.stiffness(), float)
