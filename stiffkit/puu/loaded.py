@@ -14,7 +14,7 @@ This module makes that exact by writing the model's energy as a function of the 
   rotation below pi), in the twist ordering (translation, rotation) of the conventions page;
 * ``rho_i(x)``, i = 1..3, the actuator deflections: the displacement ``d_i`` that the leg of length ``l``
   needs to reach the plate joint ``B_i = P + R b_i`` (eq. (1), computed by the model's own inverse
-  kinematics, :meth:`PUU3._legs`, for the leg of a translated plate whose joint is at ``B_i``), minus
+  kinematics, ``PUU3._legs``, for the leg of a translated plate whose joint is at ``B_i``), minus
   the commanded ``d_i`` of the nominal pose;
 * ``rho_{3+i}(x) = (k_i . r_i)_0 psi_i(x)``: ``psi_i`` the exact torsion angle of leg i, the angle about
   the leg between the cross axis of its lower U joint (perpendicular to the slider's axis ``s_{2,i}`` and
@@ -99,7 +99,7 @@ def _cross_matrix(v: np.ndarray) -> np.ndarray:
 def _rotate(phi: np.ndarray, v: np.ndarray):
     """R(phi) v and its first and second derivatives in phi, for rows v (n, 3).
 
-    ``R v = v + a phi x v + b phi x (phi x v)`` (Rodrigues, a and b by :func:`_series`).
+    ``R v = v + a phi x v + b phi x (phi x v)`` (Rodrigues, a and b by ``_series``).
 
     Returns
     -------
@@ -455,7 +455,7 @@ def equilibrium(model: PUU3, pose: Sequence[float], wrench: Sequence[float], *, 
     InvalidParameterError
         For a wrench that is not six finite numbers, a model that is not a PUU3, bad ``steps``/``max_iter``.
     UnreachableError, SingularStiffnessError
-        For a nominal pose out of reach or singular (as :meth:`PUU3.stiffness`).
+        For a nominal pose out of reach or singular (as :meth:`stiffkit.puu.PUU3.stiffness`).
     LimitLoadError
         If the load path crosses the first limit point (the tangent stiffness stops being positive
         definite); its ``factor`` is the load factor of that point.
@@ -478,7 +478,7 @@ def tangent_stiffness(model: PUU3, pose: Sequence[float], wrench: Sequence[float
     ``K_T = J^T chi J + sum_i tau_i d2 rho_i / dx2`` (Chen & Kao's conservative congruence transformation)
     at the equilibrium of :func:`equilibrium`, rows (f, m) and columns (dp, phi): N/m, N/rad, N m/m,
     N m/rad. Symmetric: the load is conservative (a dead force at P, a moment conjugate to the rotation
-    vector). With ``wrench=None`` (or zeros) it is :meth:`PUU3.stiffness` (Li & Xu eq. (21)).
+    vector). With ``wrench=None`` (or zeros) it is :meth:`stiffkit.puu.PUU3.stiffness` (Li & Xu eq. (21)).
 
     Raises
     ------
