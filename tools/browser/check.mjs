@@ -5,7 +5,7 @@
 //   widget       a widget that did not render
 //   script       a script error
 // and on the rules of rules.mjs, which read the rendered page:
-//   raw-markdown, raw-math, overflow, traceback, path, objectives, summary
+//   raw-markdown, raw-math, overflow, traceback, path, objectives, summary, budget
 // and on
 //   slider       a slider whose movement changes no figure: the page's first <input type=range> (the
 //                precomputed players of stiffkit.player) and its first ipywidgets slider are moved with
@@ -15,9 +15,13 @@
 //
 // usage: node check.mjs <html dir> <screenshot dir> [--json FILE] [--chapters PREFIX] [--only REGEX] [--jobs N]
 //   --json FILE       also write {page: [{rule, text}, ...]} to FILE
-//   --chapters PREFIX pages whose path starts with PREFIX are chapters (default "notebooks/")
+//   --chapters PREFIX pages whose path starts with PREFIX are chapters (default "notebooks/"; several
+//                     prefixes separated by commas)
 //   --only REGEX      check only the pages whose path matches REGEX (e.g. "notebooks/04")
 //   --jobs N          pages open at once (default 2: this machine has two cores)
+// batch mode (tests/test_browser_check.py: the good and the bad fixture sites in one browser session):
+//   node check.mjs <dir holding the sites> --no-screenshots --chapters good/notebooks/,bad/notebooks/ --json FILE
+//   --no-screenshots  take no screenshots (the screenshot dir may then be left out)
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
 import fs from "node:fs";
@@ -35,7 +39,9 @@ const option = (name, fallback) => {
   return value;
 };
 const jsonOut = option("--json", null);
-const chapterPrefix = option("--chapters", "notebooks/");
+const chapterPrefixes = option("--chapters", "notebooks/").split(",").filter(Boolean);
+const noShots = argv.includes("--no-screenshots");
+if (noShots) argv.splice(argv.indexOf("--no-screenshots"), 1);
 const only = option("--only", null);
 const jobs = Math.max(1, Number(option("--jobs", "2")));
 const root = path.resolve(argv[0] ?? "_build/html");
@@ -188,7 +194,7 @@ async function checkPage(context, rel) {
   }
   const tLoaded = Date.now();
   const name = rel.replace(/\.html$/, "").replace(/[\\/]/g, "__");
-  await page.screenshot({ path: path.join(shots, `${name}.png`), fullPage: true });
+  if (!noShots) await page.screenshot({ path: path.join(shots, `${name}.png`), fullPage: true });
 
   // the rules read everything a reader can open: unfold dropdowns and hidden cells first
   await page.evaluate(async () => {
@@ -197,7 +203,7 @@ async function checkPage(context, rel) {
     await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
   });
   const tShot = Date.now();
-  const isChapter = rel.split(path.sep).join("/").startsWith(chapterPrefix);
+  const isChapter = chapterPrefixes.some((prefix) => rel.split(path.sep).join("/").startsWith(prefix));
   problems.push(...await page.evaluate(inspectPage, { isChapter, forbidden }));
   const tRules = Date.now();
   const sliders = await checkSliders(page);
@@ -219,7 +225,7 @@ let failures = 0, violations = 0;
 const results = {};
 try {
   await waitForServer();
-  fs.mkdirSync(shots, { recursive: true });
+  if (!noShots) fs.mkdirSync(shots, { recursive: true });
   const browser = await chromium.launch({
     executablePath: chromiumPath,
     args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",

@@ -15,9 +15,12 @@
 //   objectives     a chapter page (under notebooks/) without a "Learning objectives" admonition before
 //                  its first section
 //   summary        a chapter page without a "Summary" section
+//   budget         more than 3 MB (3,000,000 bytes) of precomputed frames (the data: images of the page's
+//                  stiffkit.player players, as the page carries them) on one page
+//                  (issue 12 item 4)
 // The slider rule (a slider whose movement changes no figure) needs keyboard input: see check.mjs.
 
-export function inspectPage({ isChapter, forbidden }) {
+export function inspectPage({ isChapter, forbidden, frameBudget = 3_000_000 }) {
   const out = [];
   const clip = (s, n = 140) => {
     s = s.replace(/\s+/g, " ").trim();
@@ -171,6 +174,17 @@ export function inspectPage({ isChapter, forbidden }) {
       reported.push(el);
       add("overflow", `${describe(el)} ${problem}: "${clip(el.textContent || el.getAttribute("alt") || "", 90)}"`);
     }
+  }
+
+  // ---------------------------------------------------------------- frame budget
+  let frameBytes = 0, players = 0;
+  for (const p of document.querySelectorAll(".stiffkit-player")) {
+    players += 1;
+    for (const m of p.innerHTML.matchAll(/data:image\/[a-z0-9.+-]+;base64,[A-Za-z0-9+/=]*/g)) frameBytes += m[0].length;
+  }
+  if (frameBytes > frameBudget) {
+    add("budget", `${players} player(s) carry ${(frameBytes / 1e6).toFixed(2)} MB of frames, ` +
+      `more than the ${(frameBudget / 1e6).toFixed(2)} MB a page may`);
   }
 
   // ---------------------------------------------------------------- chapter skeleton
