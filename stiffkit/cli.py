@@ -69,6 +69,22 @@ def _warn(warnings: list[dict]) -> None:
         _say(f"stiffkit report: warning: {format_warning(w)}")
 
 
+def _skip_iri_grammar() -> None:
+    """Keep jsonschema (imported by nbformat) from building its RFC 3987 grammar in this process.
+
+    When the optional package ``rfc3987_syntax`` is installed (JupyterLab's
+    environment pulls it in), ``import jsonschema`` compiles its Earley
+    grammar for the ``iri`` format: 3 s on a 2-core machine, longer than the
+    rest of a report.  The notebook schema has no ``iri`` field; this process
+    only reads and writes notebooks, so the command marks the package as
+    absent (jsonschema then skips that one format checker).  Nothing changes
+    when jsonschema or the package is already loaded (a test session, a
+    caller of :func:`stiffkit.report.run`).
+    """
+    if "jsonschema" not in sys.modules and "rfc3987_syntax" not in sys.modules:
+        sys.modules["rfc3987_syntax"] = None        # import -> ImportError, which jsonschema expects
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``stiffkit`` console script; returns the exit status."""
     args = _parser().parse_args(argv)
@@ -104,6 +120,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         disable = None if args.progress is None else not args.progress
         return tqdm(total=total, desc=desc, file=sys.stderr, disable=disable, leave=False)
 
+    _skip_iri_grammar()
     from .report.execute import ReportError, run
     t0 = time.perf_counter()
     try:

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from .output import OutputError, check_target, sibling_notebook, write_all
+from .preload import exec_line
 from .schema import DescriptionError, read_description
 
 __all__ = ["ReportError", "OutputError", "inject", "start_kernel", "execute", "run", "read_results", "results_of", "sha256_of",
@@ -123,9 +124,13 @@ def _client(nb: Any, cwd: str, timeout: int, bar_factory: Any, km: Any = None):
 def start_kernel(cwd: str, kind: str = ""):
     """Start a kernel of ``sys.executable`` in ``cwd`` (it boots while the caller goes on).
 
-    Only one client ever talks to it (nbclient's): a second connection that
-    sends a request and goes away is a known way to leave a kernel idle with
-    its client waiting (ipykernel issue 1554).
+    With ``kind`` (``planar``, ``spatial``, ``puu3``) the kernel imports the
+    modules of that report's cells while it boots (:mod:`.preload`, run by
+    the kernel itself as ``IPKernelApp.exec_lines``), and answers its first
+    request when they are loaded.  Only one client ever talks to it
+    (nbclient's): a second connection that sends a request and goes away is a
+    known way to leave a kernel idle with its client waiting (ipykernel issue
+    1554).
 
     Returns
     -------
@@ -133,8 +138,10 @@ def start_kernel(cwd: str, kind: str = ""):
         Started; :func:`execute` shuts it down.
     """
     km = kernel_manager_class()(kernel_name="python3")
+    # the modules of the report's cells, imported by the kernel itself before it serves (.preload)
+    extra = [f"--IPKernelApp.exec_lines={exec_line(kind)}"] if kind else []
     # the kernel's own stderr (its start-up warnings) is not the user's business
-    km.start_kernel(cwd=cwd, stderr=subprocess.DEVNULL)
+    km.start_kernel(cwd=cwd, stderr=subprocess.DEVNULL, extra_arguments=extra)
     return km
 
 
@@ -229,12 +236,14 @@ def run(description: str | os.PathLike, output: str | os.PathLike | None = None,
     src = Path(description)
     out = Path(output) if output is not None else default_output(src)
     check_target(out, force)
-    desc, text, sha = read_description(src)
-    from .build import check_model
-    model = check_model(desc)                 # bad input fails here: no kernel is ever started for it
+    desc, text, sha = read_description(src)   # bad syntax, keys, units fail here: no kernel started
     cwd = str(out.parent.resolve())
-    km = start_kernel(cwd, desc["kind"])      # boots and imports while the rest is prepared here
+    # the kernel boots and imports (.preload) on the other core while the model is checked here; a
+    # model the engines refuse kills it before it has loaded anything
+    km = start_kernel(cwd, desc["kind"])
     try:
+        from .build import check_model
+        model = check_model(desc)
         from .plausibility import check
         found = check(desc, model)
         from .template import parameters_source, template
