@@ -8,13 +8,17 @@ ASSETS := web-assets/.versions
 NODE_CHECK := tools/browser/node_modules/playwright-core/package.json
 NBVAL  := --nbval-lax --nbval-current-env --nbval-sanitize-with .nbval-sanitize.cfg --nbval-cell-timeout=300
 
-.PHONY: venv assets browser-deps book test unit nbval browser-check benchmarks clean kernel lab lab-check install-check wheel-check
+.PHONY: venv assets browser-deps book test unit unit-pure unit-kernel nbval browser-check benchmarks clean kernel lab lab-check install-check wheel-check
 
 venv: $(STAMP)
 
+# uv installs the pinned requirements (same versions as pip would: every one is pinned) in about a tenth of
+# pip's time; the package itself and the wheel check use plain pip, as a user would (CONTRIBUTING.md)
+UV_VERSION := 0.13.15
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install --quiet --disable-pip-version-check -r requirements.txt
+	$(BIN)/pip install --quiet --disable-pip-version-check uv==$(UV_VERSION)
+	$(BIN)/uv pip install --quiet --python $(PY) -r requirements.txt
 	$(BIN)/pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	$(PY) -m ipykernel install --sys-prefix --name python3 >/dev/null
 	$(MAKE) --no-print-directory kernel
@@ -54,6 +58,14 @@ book: venv assets
 unit: venv
 	$(PY) -m pytest tests --doctest-modules stiffkit -q
 
+# the two halves of `make unit` that make test runs apart: kernel-free (beside the notebook runs) and the
+# tests that start kernels (tests/conftest.py: KERNEL_FILES; under the notebook lock)
+unit-pure: venv
+	STIFFKIT_NO_KERNELS=1 $(PY) -m pytest tests --doctest-modules stiffkit -q -m "not kernel"
+
+unit-kernel: venv
+	$(PY) -m pytest tests -q -m kernel
+
 # panels live under nbval (one frame each): the precomputed players are built and checked by the book
 # build, the browser check and tests/test_player.py
 nbval: venv
@@ -78,13 +90,10 @@ install-check:
 wheel-check: venv
 	STIFFKIT_WHEEL_CHECK=1 $(PY) -m pytest tests/test_wheel.py -q -s
 
-test: venv assets browser-deps
-	$(MAKE) unit
-	$(MAKE) nbval
-	$(MAKE) book
-	$(MAKE) browser-check
-	$(MAKE) lab-check
-	$(MAKE) wheel-check
+# everything: unit tests, nbval, the book, the browser check, the classroom test, the wheel check, in two
+# lanes (kernels one at a time under the notebook lock; the rest beside them): tools/test_all.sh
+test: venv assets browser-deps kernel
+	tools/test_all.sh
 
 benchmarks: venv
 	for b in benchmarks/*.py; do echo "== $$b"; $(PY) $$b || exit 1; done

@@ -12,14 +12,23 @@
 #    that remains costs one notebook retry, not a rebuild.
 # 2. jupyter-book builds _build/src with execute_notebooks: off (warnings are errors), output in _build/html.
 #
-# The whole script runs under the notebook lock (/tmp/stiffkit-nb.lock): two kernels at once stall this 2-core
+# The execute step runs under the notebook lock (/tmp/stiffkit-nb.lock): two kernels at once stall this 2-core
 # machine, and two builds in one tree would delete each other's _build/src. The script takes the lock
 # itself (do not wrap it in the same flock: it would wait for itself); STIFFKIT_NB_LOCK=none skips it.
+# usage: tools/build_book.sh [--execute | --html]   (default: both steps; make test runs them apart so that
+#        the HTML step, which starts no kernel, runs outside the lock beside the next kernel step)
 set -euo pipefail
+mode=all
+case "${1:-}" in
+  --execute) mode=execute ;;
+  --html) mode=html ;;
+  "") ;;
+  *) echo "build_book: unknown option $1 (use --execute, --html or nothing)" >&2; exit 2 ;;
+esac
 self="$(cd "$(dirname "$0")" && pwd)/$(basename "$0")"
 cd "$(dirname "$self")/.."
 lock="${STIFFKIT_NB_LOCK:-/tmp/stiffkit-nb.lock}"
-if [[ "$lock" != none && -z "${STIFFKIT_NB_LOCK_HELD:-}" ]]; then
+if [[ "$mode" != html && "$lock" != none && -z "${STIFFKIT_NB_LOCK_HELD:-}" ]]; then
   flock -n "$lock" true || echo "build_book: waiting for the notebook lock $lock" >&2
   exec env STIFFKIT_NB_LOCK_HELD=1 flock "$lock" "$self" "$@"
 fi
@@ -30,8 +39,13 @@ report() {
     "$((SECONDS - executed)) s, total $((SECONDS - start)) s (exit $status)"
 }
 trap report EXIT
-rm -rf _build/html _build/jupyter_execute _build/.doctrees _build/src _build/executed
-mkdir -p _build/reports
-.venv/bin/python tools/execute_notebooks.py --out _build/executed --stage _build/src
+if [[ "$mode" != html ]]; then
+  rm -rf _build/html _build/jupyter_execute _build/.doctrees _build/src _build/executed
+  mkdir -p _build/reports
+  .venv/bin/python tools/execute_notebooks.py --out _build/executed --stage _build/src
+fi
 executed=$SECONDS
+[[ "$mode" == execute ]] && exit 0
+[[ -d _build/src ]] || { echo "build_book: _build/src is missing: run tools/build_book.sh --execute first" >&2; exit 1; }
+rm -rf _build/html _build/.doctrees
 .venv/bin/jupyter-book build _build/src --path-output . -W -n --keep-going --builder html

@@ -9,7 +9,9 @@
 //   - no raw MyST visible ({dropdown}, :class:, {footcite}, glue roles shown as keys, unknown directives);
 //   - no console errors or page errors (known jupyterlab-myst messages are listed, not counted);
 //   - no request to another host.
-// One kernel at a time: each chapter's session is deleted (and its kernel gone) before the next opens.
+// JupyterLab's front end is loaded once; each chapter is opened in it (JupyterLab's open command), run, and
+// closed without saving. One kernel at a time: each chapter's session is deleted (and its kernel gone) before
+// the next opens.
 // Screenshots: <shots>/NN-name.png (the whole notebook after Run All, plus one per moved slider).
 // The server and any kernel it started are stopped by process id at the end, also on failure.
 //
@@ -174,12 +176,55 @@ function figureState(panel) {
   });
 }
 
-async function runChapter(browser, rel) {
+// One page for the whole run: JupyterLab's front end loads once (about 10 s of JavaScript on this machine),
+// then every chapter is opened in it with JupyterLab's own "open" command, as a student opens files from
+// the file browser. Console messages and page errors go to the chapter that is open.
+let current = null;
+async function openLab(browser) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const page = await context.newPage();
+  await page.route("**/*", (route) => {
+    const url = new URL(route.request().url());
+    if (url.origin !== origin && !["data:", "blob:"].includes(url.protocol)) {
+      (current?.problems ?? startupProblems).push(`request to another host: ${url.href}`);
+      return route.abort();
+    }
+    return route.continue();
+  });
+  page.on("console", (msg) => {
+    if (msg.type() !== "error") return;
+    const text = msg.text();
+    const problems = current?.problems ?? startupProblems, noise = current?.noise ?? [];
+    const xref = text.match(/^Cross reference target was not found: (\S+)/);
+    if (xref) {
+      if (current?.labels.has(xref[1])) noise.push(text.slice(0, 160));
+      else problems.push(`unresolved cross-reference in JupyterLab: ${xref[1]} (a label in another page: link the file, MARKUP.md rule 6)`);
+    } else if (KNOWN_NOISE.some((re) => re.test(text))) noise.push(text.slice(0, 160));
+    else problems.push(`console error: ${text.slice(0, 300)}`);
+  });
+  page.on("pageerror", (err) => (current?.problems ?? startupProblems).push(`page error: ${String(err).slice(0, 300)}`));
+  page.on("dialog", (d) => d.dismiss());
+  const t0 = Date.now();
+  await page.goto(`${origin}/lab?reset&token=${token}`);
+  await page.waitForFunction(() => window.jupyterapp?.shell && window.jupyterapp.commands.hasCommand("docmanager:open"),
+    null, { timeout: 120000 });
+  await page.evaluate(() => window.jupyterapp.started);
+  await page.evaluate(() => window.jupyterapp.shell.collapseLeft());   // the notebook at full width, as in the book
+  const autosave = await page.evaluate(async () =>
+    (await window.jupyterapp.serviceManager.settings.fetch("@jupyterlab/docmanager-extension:plugin")).settings?.autosave);
+  if (autosave !== false) throw new Error(`autosave is ${autosave}: the test would write outputs into the chapters; stopping`);
+  console.log(`JupyterLab's front end loaded in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  return { context, page };
+}
+const startupProblems = [];
+
+async function runChapter(page, rel) {
   const name = path.basename(rel, ".ipynb");
   const problems = [], noise = [];
   const source = JSON.parse(fs.readFileSync(path.join(repo, rel), "utf8"));
   const md = source.cells.filter((c) => c.cell_type === "markdown").map((c) => [].concat(c.source).join(""));
   const labels = new Set(md.flatMap((s) => [...s.matchAll(/^\((\S+)\)=\s*$/gm)].map((m) => m[1])));
+  current = { problems, noise, labels };
   // roles and directives that jupyterlab-myst shows as bare keys or error boxes (measured, MARKUP.md)
   source.cells.forEach((c, i) => {
     if (c.cell_type !== "markdown") return;
@@ -191,37 +236,13 @@ async function runChapter(browser, rel) {
       if (!labels.has(label)) problems.push(`cell ${i}: {ref}\`${m[1]}\` points outside the notebook: JupyterLab cannot resolve it (MARKUP.md rule 6)`);
     }
   });
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
-  const page = await context.newPage();
-  await page.route("**/*", (route) => {
-    const url = new URL(route.request().url());
-    if (url.origin !== origin && !["data:", "blob:"].includes(url.protocol)) {
-      problems.push(`request to another host: ${url.href}`);
-      return route.abort();
-    }
-    return route.continue();
-  });
-  page.on("console", (msg) => {
-    if (msg.type() !== "error") return;
-    const text = msg.text();
-    const xref = text.match(/^Cross reference target was not found: (\S+)/);
-    if (xref) {
-      if (labels.has(xref[1])) noise.push(text.slice(0, 160));
-      else problems.push(`unresolved cross-reference in JupyterLab: ${xref[1]} (a label in another page: link the file, MARKUP.md rule 6)`);
-    } else if (KNOWN_NOISE.some((re) => re.test(text))) noise.push(text.slice(0, 160));
-    else problems.push(`console error: ${text.slice(0, 300)}`);
-  });
-  page.on("pageerror", (err) => problems.push(`page error: ${String(err).slice(0, 300)}`));
-  page.on("dialog", (d) => d.dismiss());
   const t0 = Date.now();
-  await page.goto(`${origin}/lab/tree/${rel}?reset&token=${token}`);
-  await page.waitForFunction(() => window.jupyterapp?.shell.currentWidget?.sessionContext?.session?.kernel,
-    null, { timeout: 120000 });
-  await page.waitForFunction(() => window.jupyterapp.shell.currentWidget.sessionContext.session.kernel.status === "idle",
-    null, { timeout: 120000 });
-  const autosave = await page.evaluate(async () =>
-    (await window.jupyterapp.serviceManager.settings.fetch("@jupyterlab/docmanager-extension:plugin")).settings?.autosave);
-  if (autosave !== false) throw new Error(`autosave is ${autosave}: the test would write outputs into ${rel}; stopping`);
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await page.evaluate((p) => window.jupyterapp.commands.execute("docmanager:open", { path: p, factory: "Notebook" }), rel);
+  await page.waitForFunction((p) => {
+    const w = window.jupyterapp.shell.currentWidget;
+    return w?.context?.path === p && w.sessionContext?.session?.kernel?.status === "idle" && w.content?.widgets?.length > 0;
+  }, rel, { timeout: 120000 });
   const opened = Date.now();
   const kernelName = await page.evaluate(() => window.jupyterapp.shell.currentWidget.sessionContext.session.kernel.name);
   await page.evaluate(() => window.jupyterapp.commands.execute("notebook:run-all-cells"));
@@ -309,9 +330,14 @@ async function runChapter(browser, rel) {
   await page.screenshot({ path: path.join(shots, `${name}.png`) });
 
   const slow = cells.filter((c) => c.seconds !== null && c.seconds > 5).map((c) => `cell ${c.index} ${c.seconds.toFixed(1)} s (${c.first.slice(0, 50)})`);
-  await page.close({ runBeforeUnload: false });
-  await context.close();
+  // close the notebook without saving (autosave is off; its outputs are not written) and stop its kernel
+  await page.evaluate(async () => {
+    const w = window.jupyterapp.shell.currentWidget;
+    w.context.model.dirty = false;
+    w.dispose();
+  });
   await shutdownKernels();
+  current = null;
   return { name, kernelName, problems, noise, sliderReport, slow, openS: (opened - t0) / 1000, runS: (ran - opened) / 1000 };
 }
 
@@ -325,13 +351,19 @@ try {
     args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
       "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"],
   });
+  const { page } = await openLab(browser);
+  for (const p of startupProblems) { console.log(`FAIL JupyterLab start: ${p}`); failures++; }
   for (const rel of chapters) {
     let r;
     try {
-      r = await runChapter(browser, rel);
+      r = await runChapter(page, rel);
     } catch (err) {
       r = { name: path.basename(rel), problems: [`test error: ${String(err).slice(0, 400)}`], noise: [], sliderReport: [], slow: [], openS: 0, runS: 0 };
+      await page.evaluate(() => {
+        for (const w of [...window.jupyterapp.shell.widgets("main")]) { if (w.context) w.context.model.dirty = false; w.dispose(); }
+      }).catch(() => {});
       await shutdownKernels().catch(() => {});
+      current = null;
     }
     const ok = r.problems.length === 0;
     if (!ok) failures++;

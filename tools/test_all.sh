@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# `make test`: every test of the project, in two lanes on this 2-core machine.
+#
+# Two Jupyter kernels at once stall these machines (TOOLCHAIN-NOTES), so everything that starts a kernel
+# runs one step at a time under the notebook lock (/tmp/stiffkit-nb.lock); everything else runs beside it:
+#
+#   kernel lane  nbval ─ book: execute ─ classroom test (JupyterLab)        each step under the lock
+#   other lane   unit (kernel-free) ─ unit (kernel tests, under the lock) ─ [book executed] ─ book: HTML
+#                ─ browser check ─ wheel check (install kernel-free, each report under the lock)
+#
+# Each step's output goes to _build/test-logs/<step>.log; a line per step is printed as it ends, and the
+# log of every failed step is printed at the end. Exit status: 0 when every step passed.
+# BLAS and numba use one thread each: two lanes on two cores (speed is measured in benchmarks/).
+set -uo pipefail
+cd "$(dirname "$0")/.."
+LOCK="${STIFFKIT_NB_LOCK_FILE:-/tmp/stiffkit-nb.lock}"
+LOGS=_build/test-logs
+rm -rf "$LOGS"
+mkdir -p "$LOGS"
+export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1
+MAKE_Q=(make --no-print-directory)
+t_start=$SECONDS
+
+# step NAME CMD...: run CMD with its output in the step's log; one summary line when it ends
+step() {
+  local name=$1 t=$SECONDS status
+  shift
+  "$@" >"$LOGS/$name.log" 2>&1
+  status=$?
+  printf '%-22s %5d s   %s   (%s)\n' "$name" $((SECONDS - t)) "$([[ $status == 0 ]] && echo ok || echo "FAILED, exit $status")" \
+    "$(tail -n 1 "$LOGS/$name.log" | cut -c1-90)" | tee -a "$LOGS/summary"
+  [[ $status == 0 ]] || echo "$name" >>"$LOGS/failed"
+  return $status
+}
+
+kernel_lane() {
+  step nbval flock "$LOCK" "${MAKE_Q[@]}" nbval
+  if step book-execute tools/build_book.sh --execute; then touch "$LOGS/.executed"; else touch "$LOGS/.execute-failed"; fi
+  step classroom-test "${MAKE_Q[@]}" lab-check
+}
+
+other_lane() {
+  step unit "${MAKE_Q[@]}" unit-pure
+  step unit-kernel flock "$LOCK" "${MAKE_Q[@]}" unit-kernel
+  while [[ ! -e "$LOGS/.executed" && ! -e "$LOGS/.execute-failed" ]]; do sleep 1; done
+  if [[ -e "$LOGS/.executed" ]] && step book-html tools/build_book.sh --html && step book-extras tools/lab/after_book.sh; then
+    step browser-check "${MAKE_Q[@]}" browser-check
+  else
+    echo "book not built: browser check skipped" | tee -a "$LOGS/summary"
+    echo "browser-check (not run)" >>"$LOGS/failed"
+  fi
+  step wheel-check env STIFFKIT_NB_LOCK="$LOCK" "${MAKE_Q[@]}" wheel-check
+}
+
+echo "make test: two lanes (kernels one at a time under $LOCK); logs in $LOGS/"
+kernel_lane &
+k=$!
+other_lane &
+o=$!
+wait $k $o
+
+echo
+echo "make test: $(( (SECONDS - t_start) / 60 )) min $(( (SECONDS - t_start) % 60 )) s"
+if [[ -s "$LOGS/failed" ]]; then
+  while read -r name; do
+    [[ -f "$LOGS/$name.log" ]] || continue
+    echo
+    echo "===== $name (last 80 lines of $LOGS/$name.log)"
+    tail -n 80 "$LOGS/$name.log"
+  done <"$LOGS/failed"
+  echo
+  echo "make test: FAILED: $(tr '\n' ' ' <"$LOGS/failed")"
+  exit 1
+fi
+echo "make test: all steps passed"
