@@ -108,6 +108,26 @@ def test_puu3_numbers_match_the_package(puu):
     np.testing.assert_allclose(np.array(r["map"]["max"], dtype=float), em["max"], rtol=1e-12, equal_nan=True)
 
 
+def test_puu3_leg_loads_in_the_report(puu):
+    """Issue 14 item 7: actuator, leg and joint loads of every pose and load case, from Li & Xu's model."""
+    from stiffkit.puu import PUU3
+    from stiffkit.report.puu_loads import leg_loads
+    out, r = puu
+    m = PUU3()
+    for rp in r["poses"]:
+        assert [c["name"] for c in rp["internal"]] == ["100 N down", "100 N along x"]
+        for c, d in zip(rp["internal"], rp["deflections"]):
+            ref = leg_loads(m, rp["pose"], d["twist"])
+            for got, want in zip(c["legs"], ref["legs"]):
+                for key in ("actuator_force", "axial", "couple", "torsion", "bending_max", "axial_stress"):
+                    assert got[key] == pytest.approx(want[key], rel=1e-9, abs=1e-9 * ref["moment_scale"]), key
+            np.testing.assert_allclose(c["wrench"], d["wrench"], rtol=1e-9, atol=1e-9)
+    page = out.read_text()
+    assert "Leg, actuator and joint loads under the load cases" in page
+    assert "Li &amp; Xu&#x27;s joint-space model" in page or "Li &amp; Xu's joint-space model" in page
+    assert page.count("Force and moment at each end of each leg") == 2 * 2       # poses x load cases
+
+
 def test_spatial_numbers_match_the_package(spatial):
     from stiffkit.screws import eigenscrews
     from stiffkit.spatial import Arm, Beam, Joint, Mechanism

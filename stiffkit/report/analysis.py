@@ -407,24 +407,31 @@ def global_indices(model: Any, edge: float, step: float, variant: str = "K",
 
 
 def puu3(model: Any, desc: dict, progress: Any = None) -> dict:
-    """Per pose: K, compliance, eigen-analysis, eigenscrews, deflections; the maps and global indices.
+    """Per pose: K, compliance, eigen-analysis, eigenscrews, deflections, leg loads; the maps and global indices.
+
+    The leg, actuator and joint loads under the load cases (``internal`` of
+    every pose) come from Li & Xu's joint-space model, the one of K
+    (:mod:`.puu_loads`).
 
     The map and the workspace use the compiled kernels when numba has them
     cached (``fast_path_ready``), the numpy path otherwise.
     """
     from ..indices import section_grid
     from .build import puu_poses
+    from .puu_loads import puu3_internal_loads
     backend = "auto" if fast_path_ready() else "numpy"
     poses = []
     for p in puu_poses(model, desc):
         K = np.asarray(model.stiffness(p), float)
         w = np.linalg.eigvalsh(0.5 * (K + K.T))     # the extremes at a few poses: numpy, no compilation
         C, why = _compliance(K, lambda: assembly.invert(K, "stiffness of PUU3"))
+        defl = deflections(K, C, desc["loads"])
         poses.append({"pose": p.tolist(), "d": model.ik(p).tolist(), "stiffness": K.tolist(),
                       "compliance": None if C is None else C.tolist(), "singular": why,
                       "eigen": eigen(K), "extremes": [float(w[0]), float(w[-1])],
                       "conditioning": conditioning(K, None if C is None else C[:3, :3]),
-                      "eigenscrews": eigenscrew_rows(K), "deflections": deflections(K, C, desc["loads"])})
+                      "eigenscrews": eigenscrew_rows(K), "deflections": defl,
+                      "internal": puu3_internal_loads(model, p, defl)})
     out = {"kind": "puu3", "home": model.home().tolist(), "poses": poses, "map": None, "workspace": None}
     if desc["map"] is not None:
         g = desc["map"]

@@ -25,7 +25,7 @@ from ..display import LABELS, ROUND_OFF
 
 __all__ = ["fmt", "matrix_html", "warnings_html", "source_html", "conditioning_html", "internal_html", "vector_table", "kv_table", "show", "progress", "PROTOCOL_PREFIX",
            "set_protocol", "header_html", "footer_html", "eigen_html", "deflection_html",
-           "eigenscrew_html", "show_results", "singular_html", "ellipse_html", "draw_planar",
+           "eigenscrew_html", "show_results", "puu_internal_html", "singular_html", "ellipse_html", "draw_planar",
            "draw_planar_ellipse", "draw_spatial", "draw_springs", "puu_parameters_html", "draw_puu",
            "show_puu_poses", "draw_puu_maps", "global_html", "loaded_html"]
 
@@ -285,6 +285,53 @@ def internal_html(internal: list[dict] | None, n: int) -> str:
                     "moment at the plate end", "largest bending stress", "axial stress N/A"]
         parts.append(_table([_e(h) for h in head], lrows, "Link loads (N &gt; 0: tension; moments about z at "
                             "each end)" if not spatial else "Link loads (N &gt; 0: tension)"))
+    return "".join(parts)
+
+
+def puu_internal_html(res: dict) -> str:
+    """Per pose and load case of a 3-PUU report: actuator, leg and U-joint loads (:mod:`.puu_loads`)."""
+    if not any(r.get("internal") for r in res["poses"]):
+        return "<p><em>No load cases given (key <code>loads</code>).</em></p>"
+    parts = []
+    for i, r in enumerate(res["poses"]):
+        for case in r["internal"]:
+            parts.append(f"<h3>Pose {i + 1}, {_e(case['name'])}</h3>")
+            if case["legs"] is None:
+                parts.append("<p><em>No static equilibrium under this load: no leg loads.</em></p>")
+                continue
+            ms = case["moment_scale"]
+            rows, ends, joints = [], [], []
+            for g in case["legs"]:
+                n = g["leg"] + 1
+                M, T, Mb = _cells([g["couple"], g["torsion"], g["bending_max"]], ["N·m"] * 3, ms)
+                rows.append([f"leg {n}", fmt(g["actuator_force"], "N"), fmt(g["actuator_deflection"], "m"),
+                             fmt(g["axial"], "N"), fmt(g["axial_stress"] / 1e6, "MPa"), M, T, Mb,
+                             "— (the model gives A and I<sub>p</sub>, no outer fibre)",
+                             # a round-off couple twists the leg by round-off
+                             f'<span title="{g["twist"]:.3e} rad">≈ 0</span>' if M.startswith("<span")
+                             else fmt(g["twist"], "rad")])
+                vals = _cells(g["force"], ["N"] * 3) + _cells(g["moment"], ["N·m"] * 3, ms)
+                ends += [[f"leg {n}, slider end C<sub>{n}</sub>"] + vals, [f"leg {n}, platform end B<sub>{n}</sub>"] + vals]
+                um = _cells(g["ujoint_moments"], ["N·m"] * 4, ms)
+                rail = float(np.linalg.norm(g["rail_force"]))
+                joints += [[f"leg {n}, P (actuated, along the rail)", fmt(g["actuator_force"], "N") + " along h",
+                            fmt(rail, "N") + " across the rail, and the couple"],
+                           [f"leg {n}, U at the slider (s<sub>2</sub>, s<sub>3</sub>)", f"{um[0]}, {um[1]}",
+                            "the force N k and the couple M r"],
+                           [f"leg {n}, U at the platform (s<sub>4</sub>, s<sub>5</sub>)", f"{um[2]}, {um[3]}",
+                            "the force N k and the couple M r"]]
+            parts.append(_table(["leg", "actuator force τ<sub>a</sub>", "drive + leg deflection", "axial force N",
+                                 "axial stress N/A", "couple M about r", "torsion T", "largest bending moment",
+                                 "largest bending stress", "leg twist"], rows,
+                                "Legs (N &gt; 0: tension; moments constant along the leg)"))
+            parts.append(_table(["", "f<sub>x</sub>", "f<sub>y</sub>", "f<sub>z</sub>", "m<sub>x</sub>",
+                                 "m<sub>y</sub>", "m<sub>z</sub>"], ends,
+                                "Force and moment at each end of each leg (of the part towards the platform on "
+                                "the part towards the base; base-frame axes)"))
+            parts.append(_table(["joint", "load about / along its axes", "what else it carries"], joints,
+                                "Joint loads (a passive joint carries no load about its own axes)"))
+            parts.append(f"<p>The legs carry J<sup>T</sup>τ = ({', '.join(_cells(case['wrench'], ['N'] * 3 + ['N·m'] * 3, ms))}): "
+                         f"the load case, to a relative {_sd.fmt_html(case['residual'], 2)} (round-off).</p>")
     return "".join(parts)
 
 

@@ -61,6 +61,21 @@ the load a dead load at P) and the tangent stiffness K_T there, which equals K a
 deformed displacement next to the linear C w, K_T next to K, how far they differ, and the load factor of
 the first limit point (buckling-type) along the load."""
 
+_PUU_INTERNAL = """\
+## Leg, actuator and joint loads under the load cases
+
+From the model of K above, Li & Xu's joint-space model (eqs. (17)-(21)): the platform deflects by
+t = C w, the joints by Δq = J t, and carry τ = χ Δq, which balance the load (Jᵀ τ = w; τ = J⁻ᵀ w, so
+the loads do not depend on the compliances, only the deflections do).  For leg i: the actuator force
+τₐ (the first three entries of τ) is the force of the lead-screw drive along its rail hᵢ (the
+generalised force of dᵢ); N = τₐ / (kᵢ·hᵢ) is the axial force of the leg along kᵢ, from the slider Cᵢ
+to the platform joint Bᵢ (N > 0: tension); M (the last three entries of τ) is the constraint couple
+about rᵢ (eq. (3)) that the two U joints pass through the leg.  Force and moment are the same at both
+ends of a leg, so its torsion M (kᵢ·rᵢ) and bending moment |M| |kᵢ × rᵢ| are constant along it.  The
+passive U joints carry no moment about their axes (rᵢ is perpendicular to both); the rail guide carries
+the force across the rail.  The model gives the leg section by A and Iₚ only, not its outer fibre: the
+axial stress is N / A, and no bending stress is computed.  SI units; `stiffkit.report.puu_loads`."""
+
 _FOOTER = "rd.show(rd.footer_html(SOURCE, SHA256))"
 
 _RESULTS = "rd.show_results(res)"
@@ -153,6 +168,8 @@ def _puu3_cells() -> list:
                           "deflections under the load cases at every pose."),
         new_code_cell("res = analysis.puu3(model, DESCRIPTION, progress=rd.progress)\n"
                       "rd.show_puu_poses(res, DESCRIPTION)"),
+        new_markdown_cell(_PUU_INTERNAL),
+        new_code_cell("rd.show(rd.puu_internal_html(res))"),
         new_markdown_cell("The eigenscrew springs of K at the first pose, drawn about the platform centre "
                           "(Li & Xu Fig. 9):"),
         new_code_cell('rd.draw_springs(res["poses"][0]["stiffness"], res["poses"][0]["pose"])\nplt.show()'),

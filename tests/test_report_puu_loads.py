@@ -1,0 +1,149 @@
+"""Leg, actuator and joint loads of the 3-PUU report (stiffkit.report.puu_loads; issue 14 item 7).
+
+Pure tests (no kernel): the loads balance the load case, agree with the statically determinate
+tau = J^-T w computed independently, the passive U joints carry no moment about their axes, the
+leg's force and moment are those at its two ends, and the report's HTML and template show them with
+the model they come from.  The end-to-end check through an executed report is in tests/test_report.py.
+"""
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+from stiffkit.puu import PUU3
+from stiffkit.report import analysis, build, display as rd, schema, template
+from stiffkit.report.puu_loads import leg_loads, puu3_internal_loads
+
+WRENCHES = [np.array(w, float) for w in ([0, 0, -100, 0, 0, 0], [100, 0, 0, 0, 0, 0], [0, 40, 0, 0, 0, 0],
+                                         [0, 0, 0, 2.0, 0, 0], [10, -20, 30, 0.5, -1.5, 3.0])]
+
+
+@pytest.fixture(scope="module")
+def machine():
+    return PUU3()
+
+
+def _poses(m):
+    return [m.home(), m.home() + [0.03, 0.0, -0.026], m.home() + [-0.02, 0.035, 0.02]]
+
+
+@pytest.mark.parametrize("wi", range(len(WRENCHES)))
+def test_loads_balance_the_load_and_are_statically_determinate(machine, wi):
+    m, w = machine, WRENCHES[wi]
+    for p in _poses(m):
+        t = np.linalg.solve(m.stiffness(p), w)
+        r = leg_loads(m, p, t)
+        np.testing.assert_allclose(r["wrench"], w, rtol=1e-9, atol=1e-9 * np.abs(w).max())
+        assert r["residual"] < 1e-10                      # round-off (mixed N and N·m entries)
+        tau = np.linalg.solve(m.jacobian(p).T, w)            # independent of chi: tau = J^-T w
+        g = m.legs(p)
+        kh = np.einsum("ij,ij->i", g["k"], g["h"])
+        got_a = [leg["actuator_force"] for leg in r["legs"]]
+        got_c = [leg["couple"] for leg in r["legs"]]
+        scale = np.abs(tau).max()
+        np.testing.assert_allclose(got_a, tau[:3], rtol=1e-8, atol=1e-10 * scale)
+        np.testing.assert_allclose(got_c, tau[3:], rtol=1e-8, atol=1e-10 * scale)
+        np.testing.assert_allclose([leg["axial"] for leg in r["legs"]], tau[:3] / kh, rtol=1e-8,
+                                   atol=1e-10 * scale)
+        # the legs' forces and moments at the platform joints B_i make up the load at P
+        f = sum(np.array(leg["force"]) for leg in r["legs"])
+        mP = sum(np.cross(B - p, leg["force"]) + np.array(leg["moment"]) for B, leg in zip(g["B"], r["legs"]))
+        np.testing.assert_allclose(np.r_[f, mP], w, rtol=1e-9, atol=1e-9 * np.abs(w).max())
+
+
+def test_leg_quantities(machine):
+    m = machine
+    p = _poses(m)[1]
+    w = WRENCHES[4]
+    r = leg_loads(m, p, np.linalg.solve(m.stiffness(p), w))
+    g = m.legs(p)
+    for i, leg in enumerate(r["legs"]):
+        k, h, rr = g["k"][i], g["h"][i], g["r"][i]
+        np.testing.assert_allclose(leg["force"], leg["axial"] * k, rtol=1e-12)
+        np.testing.assert_allclose(leg["moment"], leg["couple"] * rr, rtol=1e-12)
+        # torsion and bending make up the couple; both constant along the leg
+        assert leg["torsion"] ** 2 + leg["bending_max"] ** 2 == pytest.approx(leg["couple"] ** 2, rel=1e-12)
+        assert leg["torsion"] == pytest.approx(leg["couple"] * float(k @ rr), rel=1e-12)
+        # passive U joints: no moment about their own axes (r_i is perpendicular to both)
+        assert max(abs(x) for x in leg["ujoint_moments"]) <= 1e-12 * r["moment_scale"]
+        # the rail guide takes the leg force across the rail; the drive the part along it
+        rail = np.array(leg["rail_force"])
+        assert abs(rail @ h) <= 1e-12 * abs(leg["axial"])
+        np.testing.assert_allclose(rail + leg["actuator_force"] * h, leg["force"], rtol=1e-12, atol=1e-12)
+        assert leg["axial_stress"] == pytest.approx(leg["axial"] / m.A, rel=1e-15)
+        assert leg["bending_stress"] is None                 # A and I_p only: no outer fibre
+        assert leg["length"] == m.l
+    # an off-centre pose under a moment: the legs carry couples
+    assert max(abs(leg["couple"]) for leg in r["legs"]) > 0.01
+
+
+def test_home_under_a_vertical_load_three_equal_legs_in_tension(machine):
+    m = machine
+    p = m.home()
+    r = leg_loads(m, p, m.displacement(p, WRENCHES[0]))
+    N = [leg["axial"] for leg in r["legs"]]
+    k = m.legs(p)["k"]
+    assert N[0] == pytest.approx(N[1], rel=1e-12) and N[0] == pytest.approx(N[2], rel=1e-12)
+    assert N[0] > 0                                          # the platform hangs from the legs
+    assert 3 * N[0] * abs(k[0, 2]) == pytest.approx(100.0, rel=1e-12)
+    assert max(abs(leg["couple"]) for leg in r["legs"]) <= 1e-12 * r["moment_scale"]
+
+
+def test_deflection_of_the_drive_and_leg_is_the_joint_space_one(machine):
+    m = machine
+    p = _poses(m)[2]
+    t = np.linalg.solve(m.stiffness(p), WRENCHES[1])
+    r = leg_loads(m, p, t)
+    dq = m.jacobian(p) @ t
+    np.testing.assert_allclose([leg["actuator_deflection"] for leg in r["legs"]], dq[:3], rtol=1e-12)
+    np.testing.assert_allclose([leg["twist"] for leg in r["legs"]], dq[3:], rtol=1e-12, atol=1e-15)
+    chi = m.joint_stiffness(p)
+    np.testing.assert_allclose([leg["actuator_force"] for leg in r["legs"]], chi[:3] * dq[:3], rtol=1e-12)
+
+
+def test_no_equilibrium_no_leg_loads(machine):
+    out = puu3_internal_loads(machine, machine.home(), [{"name": "free", "twist": None}])
+    assert out == [{"name": "free", "legs": None}]
+    html = rd.puu_internal_html({"poses": [{"internal": out}]})
+    assert "No static equilibrium" in html
+
+
+def _desc(loads=True):
+    text = open(schema.__file__.replace("stiffkit/report/schema.py", "examples/puu3-default.yaml")).read()
+    d = schema.loads(text)
+    d["map"], d["workspace"] = None, None
+    if not loads:
+        d["loads"] = []
+    return d
+
+
+def test_analysis_carries_the_loads_of_every_pose_and_case():
+    d = _desc()
+    m = build.build(d)
+    res = analysis.puu3(m, d)
+    assert len(res["poses"]) == 2
+    for rp in res["poses"]:
+        assert [c["name"] for c in rp["internal"]] == ["100 N down", "100 N along x"]
+        for c, dfl in zip(rp["internal"], rp["deflections"]):
+            ref = leg_loads(m, rp["pose"], dfl["twist"])
+            assert c["legs"] == ref["legs"]
+    html = rd.puu_internal_html(res)
+    for s in ("Pose 1, 100 N down", "Pose 2, 100 N along x", "actuator force τ<sub>a</sub>", "axial force N",
+              "largest bending moment", "no outer fibre", "slider end C<sub>1</sub>", "platform end B<sub>3</sub>",
+              "U at the slider", "the load case, to a relative"):
+        assert s in html, s
+    text = re.sub(r"<[^>]+>", " ", html)                      # what the reader sees (no tooltips)
+    assert not re.search(r"(?<![\d.])-0(?![.\d])", text)      # never "-0"
+    assert not re.search(r"\de[-+]?\d", text)                   # no raw e-notation
+    assert rd.puu_internal_html(analysis.puu3(m, _desc(loads=False))).startswith("<p><em>No load cases")
+
+
+def test_template_names_the_model():
+    nb = template.template("puu3")
+    md = [c.source for c in nb.cells if c.cell_type == "markdown" and c.source.startswith("## Leg, actuator")]
+    assert len(md) == 1
+    assert "Li & Xu's joint-space model" in md[0] and "τ = J⁻ᵀ w" in md[0] and "no bending" in md[0]
+    code = [c.source for c in nb.cells if c.cell_type == "code" and "puu_internal_html" in c.source]
+    assert code == ["rd.show(rd.puu_internal_html(res))"]
