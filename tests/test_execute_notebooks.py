@@ -1,6 +1,6 @@
 """tools/execute_notebooks.py: one process per notebook, a stall costs one retry, an error fails the run.
 
-Starts real kernels (one at a time, about 15 s in all): helpers run it under ``flock /tmp/stiffkit-nb.lock``.
+Starts real kernels (one at a time, six in two runs of the executor): helpers run it under ``flock /tmp/stiffkit-nb.lock``.
 """
 from __future__ import annotations
 
@@ -32,28 +32,43 @@ def _run(book: Path, *args):
                           capture_output=True, text=True, timeout=240)
 
 
-@pytest.fixture()
-def book(tmp_path):
-    (tmp_path / "_config.yml").write_text("title: t\n")
-    (tmp_path / "pages").mkdir()
-    (tmp_path / "pages" / "intro.md").write_text("# Intro\n")
-    _notebook(tmp_path / "pages" / "good.ipynb", [
-        ("import os; print(os.getcwd())", None),
-        ("raise ValueError('a lesson')", ["raises-exception"]),
-    ])
-    # stalls the first time (a cell past the timeout), runs the second time
-    marker = tmp_path / "stalled-once"
-    _notebook(tmp_path / "pages" / "stall.ipynb", [
-        (f"import pathlib, time\np = pathlib.Path({str(marker)!r})\nif not p.exists():\n"
-         "    p.write_text('x')\n    time.sleep(60)\nprint('second attempt')", None),
-    ])
-    (tmp_path / "_toc.yml").write_text(
-        "format: jb-book\nroot: pages/intro\nchapters:\n- file: pages/good\n- file: pages/stall\n")
-    return tmp_path
+def _book(root: Path, notebooks: dict) -> Path:
+    (root / "pages").mkdir(parents=True)
+    (root / "_config.yml").write_text("title: t\n")
+    (root / "pages" / "intro.md").write_text("# Intro\n")
+    for name, cells in notebooks.items():
+        _notebook(root / "pages" / f"{name}.ipynb", cells)
+    (root / "_toc.yml").write_text("format: jb-book\nroot: pages/intro\nchapters:\n"
+                                   + "".join(f"- file: pages/{name}\n" for name in notebooks))
+    return root
 
 
-def test_every_notebook_of_the_toc_runs_once_in_its_folder_and_a_stall_costs_one_retry(book):
-    proc = _run(book, "--cell-timeout", "4", "--stage", str(book / "_build" / "src"))
+@pytest.fixture(scope="module")
+def passing(tmp_path_factory):
+    """One run over a good notebook and one that stalls the first time (a cell past the timeout)."""
+    root = tmp_path_factory.mktemp("passing")
+    marker = root / "stalled-once"
+    book = _book(root / "book", {
+        "good": [("import os; print(os.getcwd())", None),
+                 ("raise ValueError('a lesson')", ["raises-exception"])],
+        "stall": [(f"import pathlib, time\np = pathlib.Path({str(marker)!r})\nif not p.exists():\n"
+                   "    p.write_text('x')\n    time.sleep(60)\nprint('second attempt')", None)],
+    })
+    return book, _run(book, "--cell-timeout", "3", "--stage", str(book / "_build" / "src"))
+
+
+@pytest.fixture(scope="module")
+def failing(tmp_path_factory):
+    """One run over a notebook with an error in an untagged cell and one whose kernel dies (both fail)."""
+    book = _book(tmp_path_factory.mktemp("failing") / "book", {
+        "error": [("1 / 0", None)],
+        "dead": [("import os; os._exit(1)", None)],
+    })
+    return book, _run(book)
+
+
+def test_every_notebook_of_the_toc_runs_once_in_its_folder_and_a_stall_costs_one_retry(passing):
+    book, proc = passing
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "ok     pages/good.ipynb" in proc.stdout
     assert "stall  pages/stall.ipynb" in proc.stdout and "(attempt 2)" in proc.stdout
@@ -67,16 +82,17 @@ def test_every_notebook_of_the_toc_runs_once_in_its_folder_and_a_stall_costs_one
     assert staged.cells[0].outputs[0]["text"].strip() == "second attempt"
 
 
-def test_an_error_in_an_untagged_cell_fails_the_run(book):
-    _notebook(book / "pages" / "good.ipynb", [("1 / 0", None)])
-    proc = _run(book, str(book / "pages" / "good.ipynb"))
+def test_an_error_in_an_untagged_cell_fails_the_run(failing):
+    book, proc = failing
     assert proc.returncode == 1
-    assert "FAILED pages/good.ipynb" in proc.stdout and "ZeroDivisionError" in proc.stderr
-    assert not (book / "_build" / "executed" / "pages" / "good.ipynb").exists()
+    assert "FAILED pages/error.ipynb" in proc.stdout and "ZeroDivisionError" in proc.stderr
+    assert "stall  pages/error.ipynb" not in proc.stdout                 # an error is final: no retry
+    assert not (book / "_build" / "executed" / "pages" / "error.ipynb").exists()
+    assert "executed 0 of 2 notebooks" in proc.stdout                    # the other notebook ran as well
 
 
-def test_a_dead_kernel_is_retried_once_then_fails(book):
-    _notebook(book / "pages" / "good.ipynb", [("import os; os._exit(1)", None)])
-    proc = _run(book, str(book / "pages" / "good.ipynb"))
+def test_a_dead_kernel_is_retried_once_then_fails(failing):
+    _, proc = failing
     assert proc.returncode == 1
-    assert proc.stdout.count("stall  pages/good.ipynb") == 1 and "FAILED pages/good.ipynb" in proc.stdout
+    assert proc.stdout.count("stall  pages/dead.ipynb") == 1 and "FAILED pages/dead.ipynb" in proc.stdout
+    assert "failed: pages/error.ipynb, pages/dead.ipynb" in proc.stderr
