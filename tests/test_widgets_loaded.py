@@ -46,6 +46,18 @@ def test_state_is_the_loaded_engines():
     assert zero["change"] < 1e-9                          # no load: the linear stiffness
 
 
+def test_free_plate_rotation_is_shown_as_exact_zeros():
+    """The plate turns freely on the passive joints at P: K_T's third row and column are exact zeros (not
+    round-off of the condensation), so the panel's table shows 0, not -5e-9 N m/rad."""
+    from stiffkit import display
+    for force in (0.0, 0.02, 2.0, 20.0):
+        KT = wl.load_state(force, -90.0)["KT"]
+        assert np.all(KT[2, :] == 0.0) and np.all(KT[:, 2] == 0.0)
+        rows = [r.split() for r in display.matrix(KT, kind="stiffness", digits=4).text.splitlines()
+                if r.startswith(("f_x", "f_y", "m_z"))]
+        assert [r[-1] for r in rows] == ["0", "0", "0"] and rows[2][-3:] == ["0", "0", "0"], rows
+
+
 def test_past_the_limit_load_says_so():
     s = wl.load_state(2.0, -90.0, case="II")              # the slender links fold near 1.5 kN
     assert s["KT"] is None and s["error"].startswith("LimitLoadError:") and "fold" in s["error"]
