@@ -316,6 +316,14 @@ class Equilibrium:
     member_forces: np.ndarray
     iterations: int
     load_factor: float = 1.0
+    offsets: np.ndarray | None = field(default=None, repr=False)
+
+    def tangent(self) -> np.ndarray:
+        """The tangent stiffness at this equilibrium, (3, 3) (as :func:`tangent_stiffness`, without a new solve)."""
+        off = np.zeros(len(self.model.joints)) if self.offsets is None else self.offsets
+        _, _, H, G, _ = _system(self.model, self.u, self.multipliers, self.wrench, off)
+        with _BLAS.limit(limits=1, user_api="blas"):
+            return _condensed(self.model, H, G)[0]
 
     @property
     def displacement(self) -> np.ndarray:
@@ -662,7 +670,7 @@ def equilibrium(mechanism, wrench: Sequence[float], *, preload: Mapping | None =
         raise InvalidParameterError("steps", steps, "must be a positive integer")
     u, lam, its = _solve_path(model, w, off, int(steps))
     forces = _beams(model, u)[2]
-    return Equilibrium(model, w, u, lam, forces, its)
+    return Equilibrium(model, w, u, lam, forces, its, offsets=off)
 
 
 @_one_blas_thread
@@ -685,9 +693,8 @@ def tangent_stiffness(mechanism, wrench: Sequence[float] | None = None, preload:
         lam = np.zeros(_joints(model, u, np.zeros(len(model.joints)))[2].size)
         _, _, H, G, _ = _system(model, u, lam, np.zeros(3), np.zeros(len(model.joints)))
         return _condensed(model, H, G)[0]
-    eq = equilibrium(mechanism, np.zeros(3) if wrench is None else wrench, preload=preload, elements=elements)
-    _, _, H, G, _ = _system(eq.model, eq.u, eq.multipliers, eq.wrench, _preload_vector(eq.model, preload))
-    return _condensed(eq.model, H, G)[0]
+    return equilibrium(mechanism, np.zeros(3) if wrench is None else wrench, preload=preload,
+                       elements=elements).tangent()
 
 
 @_one_blas_thread

@@ -65,7 +65,7 @@ def load_state(force: float, direction: float, case: str = "I", drive: float = 2
     out = dict(mechanism=mech, wrench=w, K0=K0, KT=None, equilibrium=None, change=None, error=None)
     try:
         eq = loaded.equilibrium(mech, w)
-        KT = loaded.tangent_stiffness(mech, w)
+        KT = eq.tangent()                  # at the same equilibrium: no second solve
     except (LimitLoadError, ConvergenceError) as exc:
         out["error"] = display.show_error(exc)
         return out
