@@ -137,9 +137,10 @@ def test_errors():
 
 def test_random_examples_are_not_all_trivial():
     """The property tests above must meet real cases: several arms, passive joints, finite stiffness."""
-    from hypothesis import find
+    from hypothesis import Phase, find
+    # the first example found is enough (no shrinking: it cost 8-14 s and the smallest example is not the point)
     m = find(mechanisms(), lambda m: len(m.arms) == 3 and sum(len(a.passive) for a in m.arms) >= 2
-             and _well_posed(m), settings=settings(database=None, derandomize=True))
+             and _well_posed(m), settings=settings(database=None, derandomize=True, phases=[Phase.generate]))
     K = vjm.stiffness(m)
     assert np.all(np.isfinite(K)) and np.max(np.abs(K)) > 0
     seen = 0
