@@ -363,7 +363,9 @@ def matrix(M: Any, *, kind: str | None = None, rows: Sequence[str] | None = None
     if not entry_units and units is not None:
         note.append("the unit of an entry is its row's unit per its column's")
     if tiny.any():
-        note.append("≈ 0: round-off, below 10⁻¹² √(M_ii M_jj); the value is in the tooltip")
+        m_, e_ = _mantissa_exponent(float(round_off), 2)
+        bound = m_ if e_ is None else ("" if m_ == "1" else m_ + "×") + "10" + str(e_).translate(_SUP)
+        note.append(f"≈ 0: round-off, below {bound} √(M_ii M_jj); the value is in the tooltip")
     cap = (f"{caption} ({'; '.join(note)})" if caption else "; ".join(note)) if note else caption
     h = _html_table([""] + [label_html(c) for c in cols],
                     [[label_html(rows[i])] + [cell_html(i, j) for j in range(n)] for i in range(m)],
