@@ -4,19 +4,22 @@ Prints, for every file in examples/:
 
 * ``--check`` of the file, and of the largest accepted description (100 load cases, about 1 MB):
   target < 1 s, the command as a user runs it (a new interpreter: imports included);
-* a warm report (the same command a second time: the OS file cache and numba's cache are warm):
-  target <= 2.5 s;
+* a report: the first run, then the warm ones (the same command again: the OS file cache and numba's
+  cache are warm), median and worst: target <= 2.5 s warm;
 * with ``--fresh``: the first report after installing the wheel into a new venv (numba compiles, no
   byte-code yet): target <= 5 s.  Builds the wheel and downloads the dependencies (a few minutes).
 
 Every report starts a kernel: run it under the notebook lock,
-``flock /tmp/stiffkit-nb.lock .venv/bin/python benchmarks/bench_report.py [--fresh]``.
+``flock /tmp/stiffkit-nb.lock .venv/bin/python benchmarks/bench_report.py [--fresh] [--runs N]``;
+``--source DIR`` times the package of another checkout (``git archive COMMIT | tar -x -C DIR``) in this
+venv, to compare before and after a change.
 The figures depend on the load of the machine: the load average is printed with them.
 """
 from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -27,9 +30,23 @@ ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = sorted((ROOT / "examples").glob("*.yaml"))
 
 
-def timed(cmd: list[str], **kw) -> float:
+def command(source: Path | None) -> tuple[list[str], dict | None]:
+    """The ``stiffkit`` command of this venv: its console script, or ``python -m stiffkit`` on ``source``.
+
+    A venv made from requirements.txt (``make venv``) has no console script: the package is then run from
+    the checkout (``source``, default this one) with PYTHONPATH, which the report's kernel inherits.
+    """
+    script = Path(sys.executable).with_name("stiffkit")
+    if source is None and script.exists():
+        return [str(script)], None
+    env = dict(os.environ, PYTHONPATH=str(source or ROOT))
+    return [sys.executable, "-m", "stiffkit"], env
+
+
+def timed(cmd: list[str], env: dict | None = None, **kw) -> float:
     t0 = time.perf_counter()
-    r = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    # in a scratch directory: `python -m` puts the working directory first on sys.path
+    r = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=tempfile.gettempdir(), **kw)
     dt = time.perf_counter() - t0
     if r.returncode != 0:
         raise SystemExit(f"{' '.join(cmd)} failed ({r.returncode}): {r.stderr.strip().splitlines()[-1:]}")
@@ -45,28 +62,37 @@ def largest_accepted(tmp: Path) -> Path:
     return p
 
 
-def bench(stiffkit: str, tmp: Path, label: str, runs: int) -> None:
-    print(f"\n{label} ({stiffkit})   load average {os.getloadavg()[0]:.1f}")
-    for f in EXAMPLES + [largest_accepted(tmp)]:
-        t = min(timed([stiffkit, "report", str(f), "--check"]) for _ in range(3))
+def bench(stiffkit: list[str], tmp: Path, label: str, runs: int, env: dict | None = None,
+          check: bool = True) -> None:
+    print(f"\n{label} ({' '.join(stiffkit)})   load average {os.getloadavg()[0]:.1f}")
+    for f in (EXAMPLES + [largest_accepted(tmp)]) if check else []:
+        t = min(timed(stiffkit + ["report", str(f), "--check"], env) for _ in range(3))
         print(f"  --check {f.name:28s} {t:6.2f} s   (target < 1 s)")
+    print("  report (first run, then the warm runs: median and worst; targets: first <= 5 s after installation, "
+          "warm <= 2.5 s)")
     for f in EXAMPLES:
         out = tmp / (f.stem + ".html")
-        times = [timed([stiffkit, "report", str(f), "-o", str(out), "--no-progress"]) for _ in range(runs)]
-        first = times[0]
-        warm = min(times[1:]) if len(times) > 1 else float("nan")
-        print(f"  report  {f.name:28s} first {first:6.2f} s   warm {warm:6.2f} s   (targets: first <= 5 s "
-              "after installation, warm <= 2.5 s)")
+        times = [timed(stiffkit + ["report", str(f), "-o", str(out), "--no-progress"], env) for _ in range(runs)]
+        warm = sorted(times[1:])
+        med = statistics.median(warm) if warm else float("nan")
+        worst = warm[-1] if warm else float("nan")
+        print(f"  report  {f.name:28s} first {times[0]:6.2f} s   warm median {med:6.2f} s   worst {worst:6.2f} s"
+              f"   (load average {os.getloadavg()[0]:.1f})")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--fresh", action="store_true", help="also time the first run after installing the wheel")
     ap.add_argument("--runs", type=int, default=3, help="reports per example (the first, then warm ones)")
+    ap.add_argument("--source", type=Path, default=None,
+                    help="run `python -m stiffkit` from this checkout (e.g. an older commit, to compare)")
+    ap.add_argument("--no-check", action="store_true", help="skip the --check timings")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
-        bench(str(Path(sys.executable).with_name("stiffkit")), tmp, "this venv (editable install)", args.runs)
+        cmd, env = command(args.source)
+        bench(cmd, tmp, f"this venv, package from {args.source or ROOT}" if env else "this venv", args.runs, env,
+              check=not args.no_check)
         if args.fresh:
             t0 = time.perf_counter()
             subprocess.run([sys.executable, "-m", "pip", "wheel", str(ROOT), "--no-deps", "-q", "-w", str(tmp / "dist")],
@@ -76,8 +102,8 @@ def main() -> None:
             subprocess.run([str(tmp / "venv" / "bin" / "pip"), "install", "-q", "--disable-pip-version-check",
                             str(wheel)], check=True)
             print(f"\nwheel built and installed into a fresh venv in {time.perf_counter() - t0:.1f} s")
-            bench(str(tmp / "venv" / "bin" / "stiffkit"), tmp, "fresh venv from the wheel (first = after install)",
-                  args.runs)
+            bench([str(tmp / "venv" / "bin" / "stiffkit")], tmp, "fresh venv from the wheel (first = after install)",
+                  args.runs, check=not args.no_check)
 
 
 if __name__ == "__main__":

@@ -140,6 +140,8 @@ def start_kernel(cwd: str, kind: str = ""):
     km = kernel_manager_class()(kernel_name="python3")
     # the modules of the report's cells, imported by the kernel itself before it serves (.preload)
     extra = [f"--IPKernelApp.exec_lines={exec_line(kind)}"] if kind else []
+    # no IPython history: the report's cells do not belong in the user's ~/.ipython (and no sqlite at start-up)
+    extra.append("--HistoryManager.enabled=False")
     # the kernel's own stderr (its start-up warnings) is not the user's business
     km.start_kernel(cwd=cwd, stderr=subprocess.DEVNULL, extra_arguments=extra)
     return km

@@ -2,18 +2,21 @@
 
 ``stiffkit report`` starts the kernel early (:func:`.execute.start_kernel`)
 with ``IPKernelApp.exec_lines`` running :func:`warm` for the kind of the
-description: the kernel imports the modules of the template's cells and
-draws a throw-away figure (fonts, the mathtext parser, the Agg renderer)
-while the command still validates the input and builds the notebook on the
-other core.  No client is connected meanwhile (a second client is a known way
-to leave a kernel idle with nbclient waiting, ipykernel issue 1554): the
-kernel simply replies to nbclient's ``kernel_info`` request once this is done.
+description: the kernel imports the modules of the template's cells (about
+2 s of a report's time: numpy, sympy and scipy through the engines,
+matplotlib, numba for the 3-PUU) while the command still validates the input
+and builds the notebook on the other core.  (A throw-away figure drawn here
+as well, to load fonts and the mathtext parser, cost more than it saved the
+report's first figure: measured, dropped.)  No client is connected
+meanwhile (a second client is a known way to leave a kernel idle with
+nbclient waiting, ipykernel issue 1554): the kernel simply replies to
+nbclient's ``kernel_info`` request once this is done.
 
 Nothing here computes a result or changes a setting the notebook sees: the
-figure is drawn on a bare Agg canvas, outside pyplot (the inline backend
-never shows it), and every name is deleted again from the kernel's namespace
-(``exec_lines`` runs there).  A report executed without the preload (a kernel
-started by hand, the retry after a stall) shows the same numbers and figures.
+modules are imported, not called, and the one name bound in the kernel's
+namespace (``exec_lines`` runs there) is deleted again.  A report executed
+without the preload (a kernel started by hand, the retry after a stall)
+shows the same numbers and figures.
 
 >>> exec_line("planar")
 'import stiffkit.report.preload as _skp; _skp.warm("planar"); del _skp'
@@ -44,23 +47,8 @@ def exec_line(kind: str) -> str:
     return f'import stiffkit.report.preload as _skp; _skp.warm("{kind}"); del _skp'
 
 
-def _draw_once() -> None:
-    # a bare Figure on an Agg canvas: not known to pyplot, so the inline backend never shows it
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-    import io
-    fig = Figure(figsize=(2, 2), layout="constrained")
-    FigureCanvasAgg(fig)
-    ax = fig.add_subplot()
-    ax.plot([0, 1], [0, 1], label="a")
-    ax.set_xlabel("$x$ (m)")
-    ax.set_title(r"$\theta_1$ · $10^{3}$")
-    ax.legend(fontsize=7)
-    fig.savefig(io.BytesIO(), format="png", bbox_inches="tight")
-
-
 def warm(kind: str = "") -> None:
-    """Import the modules of a report of ``kind`` and draw one throw-away figure; errors are ignored.
+    """Import the modules of a report of ``kind``; errors are ignored.
 
     A module that fails to import here fails again, with its message, in the
     notebook cell that imports it.
@@ -70,7 +58,3 @@ def warm(kind: str = "") -> None:
             importlib.import_module(name)
         except Exception:           # noqa: BLE001 -- the notebook's own import reports it
             pass
-    try:
-        _draw_once()
-    except Exception:               # noqa: BLE001
-        pass
