@@ -270,7 +270,10 @@ async function runChapter(page, rel) {
     problems.push(`Run All did not finish within ${RUN_TIMEOUT / 1000} s`);
   }
   const ran = Date.now();
-  await page.waitForTimeout(1500); // widget views and markdown re-render
+  // widget views and markdown re-render: wait until no widget says "Loading widget" (at most 3 s)
+  await page.waitForTimeout(300);
+  await page.waitForFunction(() => !window.jupyterapp.shell.currentWidget.content.node.innerText.includes("Loading widget"),
+    null, { timeout: 3000, polling: 100 }).catch(() => {});
   const cells = await page.evaluate(readNotebook);
 
   for (const c of cells) {
