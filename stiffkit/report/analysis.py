@@ -23,7 +23,7 @@ from ..errors import InvalidParameterError, SingularStiffnessError
 
 __all__ = ["eigen", "deflections", "planar",
            "spatial", "puu3", "global_indices", "jsonable", "eigenscrew_rows", "conditioning", "summary_line",
-           "loaded_case", "LIMIT_SEARCH"]
+           "loaded_case", "LIMIT_SEARCH", "ROUND_OFF_COMPONENT"]
 
 # the labels and units of the conventions page, kept once in stiffkit.display
 from ..display import LABELS, compliance_units, stiffness_units  # noqa: E402
@@ -186,6 +186,16 @@ def _size(desc: dict) -> float:
     return float(np.max(np.ptp(pts, axis=0)))
 
 
+#: a linear displacement component below this fraction of ``‖d_lin‖_L`` is round-off: no relative difference
+ROUND_OFF_COMPONENT = 1e-9
+
+
+def _relative(d: np.ndarray, dl: np.ndarray, scale: np.ndarray) -> list[float | None]:
+    """``(d_i - d_lin,i) / d_lin,i`` per component; None where d_lin,i is zero or round-off of the norm."""
+    ref = ROUND_OFF_COMPONENT * float(np.linalg.norm(dl * scale))
+    return [None if abs(dl[i] * scale[i]) <= ref else float((d[i] - dl[i]) / dl[i]) for i in range(len(dl))]
+
+
 def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
     """The loaded case of a planar or 3-PUU description (key ``load``) beside the linear result.
 
@@ -194,7 +204,7 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
 
     Parameters
     ----------
-    mech : stiffkit.planar.Mechanism
+    mech : stiffkit.planar.Mechanism or stiffkit.puu.PUU3
     desc : dict
         Normalised description; ``desc["load"]`` is ``{"wrench": (3,) N, N, N·m, "elements": int}`` or None.
     limit : bool
@@ -210,7 +220,8 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
         ``stiffness`` K and ``tangent`` K_T (3x3, SI); ``displacement_difference`` =
         ``‖d - d_lin‖_L / ‖d_lin‖_L`` with ``‖(x, y, θ)‖_L = √(x² + y² + (L θ)²)`` and ``L`` (``size``, m) the
         extent of the mechanism (unit-free), ``component_difference`` (3,) ``(d_i - d_lin,i) / d_lin,i``
-        (None where d_lin,i = 0); ``stiffness_ratios`` the generalised eigenvalues λ of ``K_T v = λ K v``
+        (None where d_lin,i is 0 or below :data:`ROUND_OFF_COMPONENT` of ``‖d_lin‖_L``: round-off);
+        ``stiffness_ratios`` the generalised eigenvalues λ of ``K_T v = λ K v``
         (the loaded over the linear stiffness along v, ascending; None unless K is positive definite) and
         ``stiffness_difference`` = ``max |λ - 1|``; ``limit_factor`` -- the load
         factor of the first limit point (None when none is met up to ``limit_search`` times the load, or
@@ -268,6 +279,9 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
         except ConvergenceError as exc:
             out.update(status="no-convergence", reason=f"the deformed equilibrium was not found: {exc.reason}")
             return out
+        except InvalidParameterError as exc:
+            out.update(status="invalid", reason=f"no loaded equilibrium: {exc.reason}")
+            return out
         KT = np.asarray(eq.tangent, float)
         d = eq.displacement
         lam = _stiffness_ratios(K, KT)
@@ -280,8 +294,7 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
             n_lin = float(np.linalg.norm(dl * scale))
             if n_lin > 0:
                 out["displacement_difference"] = float(np.linalg.norm((d - dl) * scale) / n_lin)
-            out["component_difference"] = [None if dl[i] == 0 else float((d[i] - dl[i]) / dl[i])
-                                           for i in range(6)]
+            out["component_difference"] = _relative(d, dl, scale)
         if limit:
             try:
                 out["limit_factor"] = float(puu_loaded.limit_load_factor(mech, pose, w, max_factor=LIMIT_SEARCH))
@@ -323,7 +336,7 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
         n_lin = float(np.linalg.norm(dl * scale))
         if n_lin > 0:
             out["displacement_difference"] = float(np.linalg.norm(r * scale) / n_lin)
-        out["component_difference"] = [None if dl[i] == 0 else float(r[i] / dl[i]) for i in range(3)]
+        out["component_difference"] = _relative(d, dl, scale)
     if limit:
         try:
             out["limit_factor"] = float(loaded.limit_load_factor(mech, w, elements=n, max_factor=LIMIT_SEARCH))
@@ -432,7 +445,8 @@ def puu3(model: Any, desc: dict, progress: Any = None) -> dict:
                       "conditioning": conditioning(K, None if C is None else C[:3, :3]),
                       "eigenscrews": eigenscrew_rows(K), "deflections": defl,
                       "internal": puu3_internal_loads(model, p, defl)})
-    out = {"kind": "puu3", "home": model.home().tolist(), "poses": poses, "map": None, "workspace": None}
+    out = {"kind": "puu3", "home": model.home().tolist(), "poses": poses, "map": None, "workspace": None,
+           "loaded": loaded_case(model, desc)}
     if desc["map"] is not None:
         g = desc["map"]
         z = float(model.home()[2]) if g["z"] == "home" else float(g["z"])

@@ -339,12 +339,19 @@ def _percent(x: float | None, sign: bool = True) -> str:
     return "—" if x is None else f"{_sd.fmt(100.0 * x, 3, sign=sign)} %"
 
 
-def loaded_html(ld: dict | None) -> str:
-    """The loaded case (:func:`.analysis.loaded_case`): deformed next to linear displacement, K_T next to K."""
+def loaded_html(ld: dict | None, kind: str = "planar") -> str:
+    """The loaded case (:func:`.analysis.loaded_case`): deformed next to linear displacement, K_T next to K.
+
+    Planar (3-vectors, 3x3) or puu3 (6-vectors, twist (translation, rotation), wrench (force, moment),
+    6x6, with the pose and no beam elements); ``kind`` only chooses the example of the note shown when
+    ``ld`` is None.
+    """
     if ld is None:
-        return ("<p><em>No loaded case given (key <code>load</code>, e.g. "
-                "<code>load: {wrench: [0 N, -2 kN, 0 N*m]}</code>).</em></p>")
-    ll, lu, dl, du = LABELS[3]
+        example = ("load: {wrench: [20 N, 0 N, 0 N, 0 N*m, 0 N*m, 0 N*m], pose: home}" if kind == "puu3" else
+                   "load: {wrench: [0 N, -2 kN, 0 N*m]}")
+        return f"<p><em>No loaded case given (key <code>load</code>, e.g. <code>{example}</code>).</em></p>"
+    n = len(ld["wrench"])
+    ll, lu, dl, du = LABELS[n]
     w = ", ".join(f"{a} = {fmt(v, u)}" for a, v, u in zip(ll, ld["wrench"], lu))
     if ld["limit_factor"] is not None:
         limit = (f"{_sd.fmt_html(ld['limit_factor'], 4)} × the load (the first limit point: the tangent "
@@ -353,9 +360,13 @@ def loaded_html(ld: dict | None) -> str:
         limit = f"none up to {_sd.fmt_html(ld['limit_search'], 3)} × the load"
     else:
         limit = "not searched"
-    rows = [("load at P", w), ("beam elements per flexible link", str(ld["elements"])),
-            ("Newton iterations", "—" if ld["iterations"] is None else str(ld["iterations"])),
-            ("limit-load factor", limit)]
+    rows = [("load at P", w)]
+    if ld.get("pose") is not None:
+        rows.append(("pose of P", "(" + ", ".join(fmt(v, "m") for v in ld["pose"]) + ")"))
+    if ld.get("elements") is not None:
+        rows.append(("beam elements per flexible link", str(ld["elements"])))
+    rows += [("Newton iterations", "—" if ld["iterations"] is None else str(ld["iterations"])),
+             ("limit-load factor", limit)]
     parts = [kv_table(rows, "The loaded case", raw=True)]
     if ld["status"] != "ok":
         parts.append(f'<p class="sk-warnings" style="border:1px solid #d9822b;background:#fff8ef;padding:.4em 1em">'
@@ -363,9 +374,9 @@ def loaded_html(ld: dict | None) -> str:
                      "alone; there is no tangent stiffness at this load.</p>")
         return "".join(parts)
     head = [""] + [f"{a} ({b})" for a, b in zip(dl, du)]
-    lin = ld["linear"] if ld["linear"] is not None else [None] * 3
+    lin = ld["linear"] if ld["linear"] is not None else [None] * n
     drows = [["<b>linear, C w</b>"] + _cells(lin, du), ["<b>deformed equilibrium</b>"] + _cells(ld["deformed"], du),
-             ["<b>relative difference</b>"] + [_percent(x) for x in (ld["component_difference"] or [None] * 3)]]
+             ["<b>relative difference</b>"] + [_percent(x) for x in (ld["component_difference"] or [None] * n)]]
     parts.append(_table([_e(h) for h in head], drows, "Displacement of P: linear and under load"))
     parts.append('<div style="display:flex;flex-wrap:wrap;gap:1.5em">'
                  f'<div>{matrix_html(ld["stiffness"], "stiffness", "Linear stiffness K")}</div>'
@@ -382,10 +393,20 @@ def loaded_html(ld: dict | None) -> str:
             ("stiffness ratios K_T / K (generalised eigenvalues)", ratios),
             ("diagonal entries, K_T vs K", diag)]
     parts.append(kv_table(rows, "How far the linear result holds", raw=True))
+    if n == 3:
+        norm = "√(x² + y² + (Lθ)²)"
+        what = "the extent of the mechanism"
+        cause = "(compressed members)"
+    else:
+        norm = "√(x² + y² + z² + L²(θ<sub>x</sub>² + θ<sub>y</sub>² + θ<sub>z</sub>²))"
+        what = "the leg length l"
+        cause = "(the forces of the joint-space springs under the changed geometry)"
     parts.append(f"<p>The displacement difference is ‖d − d<sub>lin</sub>‖ / ‖d<sub>lin</sub>‖ in the norm "
-                 f"√(x² + y² + (Lθ)²) with L = {fmt(ld['size'], 'm')}, the extent of the mechanism (unit-free).  A stiffness ratio λ solves K<sub>T</sub> v = λ K v: the loaded over "
+                 f"{norm} with L = {fmt(ld['size'], 'm')}, {what} (unit-free); a relative difference per "
+                 "component is left out (—) where the linear component is zero or round-off.  A stiffness ratio "
+                 "λ solves K<sub>T</sub> v = λ K v: the loaded over "
                  "the linear stiffness along the displacement direction v, whatever the units; λ &lt; 1 softens "
-                 "(compressed members), λ &gt; 1 stiffens.  More than 5 % is reported as a plausibility warning "
+                 f"{cause}, λ &gt; 1 stiffens.  More than 5 % is reported as a plausibility warning "
                  "at the top of the page.</p>")
     return "".join(parts)
 

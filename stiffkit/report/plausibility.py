@@ -17,7 +17,7 @@ report.  They are printed on the terminal by ``stiffkit report`` (also with
   stiffness or numbers sensitive to round-off;
 * a predicted deflection larger than the mechanism itself (the linear
   analysis does not hold; often a unit slip);
-* planar ``load`` block: a tangent stiffness or a deformed displacement that
+* ``load`` block (planar, puu3): a tangent stiffness or a deformed displacement that
   differs from the linear result by more than :data:`MAX_LOAD_DIFFERENCE`
   (5 %), a load beyond the first limit point, or no loaded equilibrium found.
 
@@ -212,4 +212,20 @@ def check(desc: dict, model: Any) -> list[dict]:
             C = None
         out += _stiffness_checks(K, C, desc["loads"], size, f"poses[{i}]",
                                  prefix=f"at poses[{i}], " if len(poses) > 1 else "")
+    if desc.get("load") is not None:
+        out += _puu3_loaded(desc, model)
     return out
+
+
+def _puu3_loaded(desc: dict, model: Any) -> list[dict]:
+    """The loaded-case warnings of a puu3 description; a load pose out of reach is a DescriptionError."""
+    from ..errors import SingularStiffnessError, UnreachableError
+    from .analysis import loaded_case
+    from .schema import DescriptionError
+    pose = desc["load"]["pose"]
+    p = model.home() if pose == "home" else np.asarray(pose, float)
+    try:
+        model.stiffness(p)
+    except (UnreachableError, SingularStiffnessError) as exc:
+        raise DescriptionError("load.pose", f"{np.round(p, 6).tolist()} m {exc.reason}") from None
+    return loaded_warnings(loaded_case(model, desc, limit=False))

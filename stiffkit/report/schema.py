@@ -381,7 +381,7 @@ MAX_ELEMENTS = 64
 
 
 def _load(path: str, value: Any) -> dict:
-    """The loaded case: ``{wrench: [f_x, f_y, m_z], elements: n}`` (planar only)."""
+    """The loaded case of a planar description: ``{wrench: [f_x, f_y, m_z], elements: n}``."""
     v = mapping(path, value, ("wrench",), ("elements",))
     w = sequence(_join(path, "wrench"), v["wrench"], 3)
     wrench = [quantity(_join(_join(path, "wrench"), i), x, kind) for i, (x, kind) in
@@ -392,9 +392,39 @@ def _load(path: str, value: Any) -> dict:
     return {"wrench": wrench, "elements": elements}
 
 
+def _puu3_load(path: str, value: Any) -> dict:
+    """The loaded case of a puu3 description: ``{wrench: [f_x, f_y, f_z, m_x, m_y, m_z], pose: home | [x, y, z]}``.
+
+    The wrench acts at the platform centre P (N, N·m), twist/wrench ordering (translation, rotation) /
+    (force, moment); ``pose`` (default ``home``) is the platform position the load is applied at.
+    """
+    if isinstance(value, dict) and "elements" in value:
+        raise DescriptionError(_join(path, "elements"), "is for planar descriptions only (the 3-PUU's loaded "
+                                                        "case uses Li & Xu's joint-space springs, no beam "
+                                                        "elements): remove it")
+    v = mapping(path, value, ("wrench",), ("pose",))
+    wp = _join(path, "wrench")
+    w = v["wrench"]
+    if not isinstance(w, list):
+        sequence(wp, w)
+    if len(w) != 6:
+        raise DescriptionError(wp, f"must hold 6 entries [f_x, f_y, f_z (N), m_x, m_y, m_z (N*m)], not {len(w)} "
+                                   f"({_show(w)})")
+    wrench = [quantity(_join(wp, i), x, "force" if i < 3 else "moment") for i, x in enumerate(w)]
+    if not any(wrench):
+        raise DescriptionError(wp, "must not be zero (the loaded case needs a load)")
+    pose = v.get("pose", "home")
+    if pose != "home":
+        if isinstance(pose, str):
+            raise DescriptionError(_join(path, "pose"), f"must be home or [x, y, z] (m), not {_show(pose)}")
+        pose = vector(_join(path, "pose"), pose, 3, "length")
+    return {"wrench": wrench, "pose": pose}
+
+
 def _no_load(doc: Any) -> None:
     if isinstance(doc, dict) and "load" in doc:
-        raise DescriptionError("load", "the loaded case is planar in this version")
+        raise DescriptionError("load", "the loaded case is for planar and puu3 descriptions (not spatial in "
+                                       "this version)")
 
 
 def _planar(doc: dict) -> dict:
@@ -437,8 +467,9 @@ VARIANTS = ("K", "homogenized", "translational", "force")
 
 
 def _puu3(doc: dict) -> dict:
-    _no_load(doc)
-    mapping("", doc, ("kind",), _COMMON[1:] + ("parameters", "poses", "loads", "workspace", "map"))
+    # ``load`` is read apart (as for planar): an "unknown key" message lists the keys of the linear analysis
+    mapping("", {k: v for k, v in doc.items() if k != "load"}, ("kind",),
+            _COMMON[1:] + ("parameters", "poses", "loads", "workspace", "map"))
     out = _header(doc)
     prm = {}
     given = doc.get("parameters", {})
@@ -475,6 +506,7 @@ def _puu3(doc: dict) -> dict:
         poses.append("home" if p == "home" else vector(_join("poses", i), p, 3, "length"))
     out["poses"] = poses
     out["loads"] = _loads("loads", doc["loads"], 3) if "loads" in doc else []
+    out["load"] = _puu3_load("load", doc["load"]) if "load" in doc else None
     ws = doc.get("workspace", {})
     if ws is False:
         out["workspace"] = None
@@ -675,10 +707,12 @@ FORMAT: list[tuple[str, str, str, str]] = [
     ("loads", "list of {name, force, moment}", "[]", f"load cases for the deflections (at most {MAX_LOADS})"),
     ("loads[k].force", "[fx, fy] / [fx, fy, fz] (N)", "zeros", "force at the reference point"),
     ("loads[k].moment", "mz / [mx, my, mz] (N*m)", "zeros", "moment"),
-    ("load", "{wrench, elements}", "none", "planar only: the loaded case (tangent stiffness and deformed "
-     "equilibrium beside the linear result)"),
-    ("load.wrench", "[f_x (N), f_y (N), m_z (N*m)]", "required", "dead load at the reference point, not zero"),
-    ("load.elements", "integer 1..64", "8", "corotational beam elements per flexible link"),
+    ("load", "{wrench, elements} (planar) | {wrench, pose} (puu3)", "none", "planar, puu3: the loaded case "
+     "(tangent stiffness and deformed equilibrium beside the linear result)"),
+    ("load.wrench", "planar: [f_x (N), f_y (N), m_z (N*m)]; puu3: [f_x, f_y, f_z (N), m_x, m_y, m_z (N*m)]",
+     "required", "dead load at the reference point (puu3: the platform centre P), not zero"),
+    ("load.elements", "integer 1..64", "8", "planar: corotational beam elements per flexible link"),
+    ("load.pose", "home | [x, y, z] (m)", "home", "puu3: platform position the load is applied at"),
     ("parameters", "mapping", "Li & Xu Tables 1-2", "puu3: PUU3 parameters, each optional"),
     ("parameters.a, b, l, d_s, lead, stroke", "length (m)", "0.3, 0.1, 0.3, 0.02, 0.003, 0.1", "geometry, screw, half stroke"),
     ("parameters.alpha, theta, cone", "angle (rad or '45 deg')", "45 deg, 0, 20 deg", "rail angle, twist, U-joint cone"),

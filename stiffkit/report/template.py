@@ -76,6 +76,19 @@ passive U joints carry no moment about their axes (rᵢ is perpendicular to both
 the force across the rail.  The model gives the leg section by A and Iₚ only, not its outer fibre: the
 axial stress is N / A, and no bending stress is computed.  SI units; `stiffkit.report.puu_loads`."""
 
+_PUU_LOADED = """\
+## Under load
+
+The stiffness above is that of the unloaded machine.  Under the wrench of the key `load` (a dead load at
+the platform centre P, at the pose given there) the platform moves, the joint-space springs of Li & Xu's
+model carry forces, and the Jacobian changes with the pose; `stiffkit.puu.loaded` finds the deformed
+equilibrium by Newton's method on that model with exact kinematics (the springs of the nominal pose) and
+the tangent stiffness K_T there (Chen & Kao's conservative congruence transformation,
+K_T = Jᵀ χ J + Σ τᵢ ∂²ρᵢ/∂x²), which equals K at zero load.  Below: the deformed twist (translation,
+rotation) next to the linear C w, K_T next to K, how far they differ, and the load factor of the first
+limit point along the load.  Like Li & Xu's, the model has straight legs that do not bend, so no leg
+buckles here."""
+
 _FOOTER = "rd.show(rd.footer_html(SOURCE, SHA256))"
 
 _RESULTS = "rd.show_results(res)"
@@ -181,6 +194,8 @@ def _puu3_cells() -> list:
                           "eigenvalues and the maximum of the maximum ones over the reachable poses of the "
                           "usable cube centred at home (Li & Xu section 4.1, Fig. 8)."),
         new_code_cell("rd.show(rd.global_html(res))"),
+        new_markdown_cell(_PUU_LOADED),
+        new_code_cell('rd.show(rd.loaded_html(res["loaded"], kind="puu3"))'),
     ]
 
 
