@@ -69,24 +69,32 @@ def _warn(warnings: list[dict]) -> None:
         _say(f"stiffkit report: warning: {format_warning(w)}")
 
 
-def _skip_iri_grammar() -> None:
-    """Keep jsonschema (imported by nbformat) from building its RFC 3987 grammar in this process.
+def _own_process() -> None:
+    """Settings for the command's own process only (``main()`` called without ``argv``).
 
-    When the optional package ``rfc3987_syntax`` is installed (JupyterLab's
-    environment pulls it in), ``import jsonschema`` compiles its Earley
-    grammar for the ``iri`` format: 3 s on a 2-core machine, longer than the
-    rest of a report.  The notebook schema has no ``iri`` field; this process
-    only reads and writes notebooks, so the command marks the package as
-    absent (jsonschema then skips that one format checker).  Nothing changes
-    when jsonschema or the package is already loaded (a test session, a
-    caller of :func:`stiffkit.report.run`).
+    * jsonschema (imported by nbformat) does not build its RFC 3987 grammar:
+      when the optional package ``rfc3987_syntax`` is installed (JupyterLab's
+      environment pulls it in), ``import jsonschema`` compiles an Earley
+      grammar for the ``iri`` format, 3 s on a 2-core machine, longer than
+      the rest of a report.  The notebook schema has no ``iri`` field;
+      jsonschema skips that one format checker when the package is absent.
+    * numba is not imported: the command evaluates the model at a handful of
+      poses (numpy); the compiled 3-PUU kernels are used by the report's
+      kernel, a process of its own, which is not affected.  Saves 0.7 s of
+      ``--check`` of a 3-PUU description.
+
+    A module already loaded is left alone; a caller of :func:`main` with an
+    argument list (a test, a script) gets none of this.
     """
-    if "jsonschema" not in sys.modules and "rfc3987_syntax" not in sys.modules:
-        sys.modules["rfc3987_syntax"] = None        # import -> ImportError, which jsonschema expects
+    for name in ("rfc3987_syntax", "numba"):
+        if name not in sys.modules:
+            sys.modules[name] = None        # import -> ImportError, which jsonschema and stiffkit.puu expect
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``stiffkit`` console script; returns the exit status."""
+    if argv is None:
+        _own_process()
     args = _parser().parse_args(argv)
     if args.command is None:
         _parser().print_help(sys.stderr)
@@ -120,7 +128,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         disable = None if args.progress is None else not args.progress
         return tqdm(total=total, desc=desc, file=sys.stderr, disable=disable, leave=False)
 
-    _skip_iri_grammar()
     from .report.execute import ReportError, run
     t0 = time.perf_counter()
     try:

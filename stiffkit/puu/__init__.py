@@ -22,12 +22,28 @@ workspace that :mod:`stiffkit.design` optimises with.
     >>> np.round(m.stiffness(m.home())[2, 2] / 1e7, 4)
     np.float64(22.7228)
 """
-from .batch import DesignScores, evaluate_designs, workspace_offsets
-from .kernels import HAVE_NUMBA
-from .layout import (STATUS_CONE, STATUS_NAMES, STATUS_NO_ROOT, STATUS_OK, STATUS_SINGULAR,
-                     STATUS_STROKE)
-from .model import PUU3
+from __future__ import annotations
+
+import importlib
 
 __all__ = ["PUU3", "HAVE_NUMBA", "evaluate_designs", "DesignScores", "workspace_offsets",
            "STATUS_OK", "STATUS_NO_ROOT", "STATUS_STROKE", "STATUS_CONE", "STATUS_SINGULAR",
            "STATUS_NAMES"]
+
+# the names are imported on first use (PEP 562): ``from stiffkit.puu import PUU3`` loads the model (and
+# numba through its kernels) but not the batched evaluator of many designs (batch, design_kernel);
+# ``stiffkit.puu.<module>`` imports work as for any package
+_WHERE = {"PUU3": "model", "HAVE_NUMBA": "kernels", "evaluate_designs": "batch", "DesignScores": "batch",
+          "workspace_offsets": "batch", **{n: "layout" for n in __all__ if n.startswith("STATUS_")}}
+
+
+def __getattr__(name: str):
+    if name in _WHERE:
+        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))
