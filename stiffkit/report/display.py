@@ -306,7 +306,7 @@ def puu_internal_html(res: dict) -> str:
                 M, T, Mb = _cells([g["couple"], g["torsion"], g["bending_max"]], ["N·m"] * 3, ms)
                 rows.append([f"leg {n}", fmt(g["actuator_force"], "N"), fmt(g["actuator_deflection"], "m"),
                              fmt(g["axial"], "N"), fmt(g["axial_stress"] / 1e6, "MPa"), M, T, Mb,
-                             "— (the model gives A and I<sub>p</sub>, no outer fibre)",
+                             "—",
                              # a round-off couple twists the leg by round-off
                              f'<span title="{g["twist"]:.3e} rad">≈ 0</span>' if M.startswith("<span")
                              else fmt(g["twist"], "rad")])
@@ -323,7 +323,8 @@ def puu_internal_html(res: dict) -> str:
             parts.append(_table(["leg", "actuator force τ<sub>a</sub>", "drive + leg deflection", "axial force N",
                                  "axial stress N/A", "couple M about r", "torsion T", "largest bending moment",
                                  "largest bending stress", "leg twist"], rows,
-                                "Legs (N &gt; 0: tension; moments constant along the leg)"))
+                                "Legs (N &gt; 0: tension; moments constant along the leg; no bending stress: the "
+                                "model gives the leg section by A and I<sub>p</sub>, no outer fibre)"))
             parts.append(_table(["", "f<sub>x</sub>", "f<sub>y</sub>", "f<sub>z</sub>", "m<sub>x</sub>",
                                  "m<sub>y</sub>", "m<sub>z</sub>"], ends,
                                 "Force and moment at each end of each leg (of the part towards the platform on "
