@@ -27,6 +27,7 @@ FIG5 = (EXAMPLES / "fig5-nagai-liu.yaml").read_text()
 LOADED = (EXAMPLES / "fig5-loaded.yaml").read_text()
 SPATIAL = (EXAMPLES / "spatial-three-rods.yaml").read_text()
 PUU = (EXAMPLES / "puu3-default.yaml").read_text()
+PUU_LOADED = (EXAMPLES / "puu3-loaded.yaml").read_text()
 W = "stiffkit report: warning: "
 
 #: a shallow two-bar arch (pinned at the base, welded at the plate): it snaps through at about 160 N down
@@ -63,7 +64,20 @@ def test_load_block_is_read_in_si():
     assert loads(with_load(FIG5, "load: {wrench: [0, -2000, 0]}"))["load"] == {"wrench": [0.0, -2000.0, 0.0],
                                                                                "elements": 8}
     assert loads(FIG5)["load"] is None
-    assert {"load", "load.wrench", "load.elements"} <= {row[0] for row in FORMAT}
+    assert {"load", "load.wrench", "load.elements", "load.pose"} <= {row[0] for row in FORMAT}
+    assert "planar only" not in " ".join(" ".join(row) for row in FORMAT if row[0].startswith("load"))
+
+
+def test_puu3_load_block_is_read_in_si():
+    d = loads(with_load(PUU, "load: {wrench: [20 N, -0.5 kN, 0 N, 2 N*m, 0 N*m, -1 N*m], pose: [10 mm, 0 mm, -240 mm]}"))
+    assert d["load"] == {"wrench": [20.0, -500.0, 0.0, 2.0, 0.0, -1.0], "pose": [0.01, 0.0, -0.24]}
+    assert loads(with_load(PUU, "load: {wrench: [20, 0, 0, 0, 0, 0]}"))["load"] == {
+        "wrench": [20.0, 0.0, 0.0, 0.0, 0.0, 0.0], "pose": "home"}
+    assert loads(PUU)["load"] is None
+    # the example file: Li & Xu's 20 N along x at home, no map and no workspace grid (a fast report)
+    d = loads(PUU_LOADED)
+    assert d["load"] == {"wrench": [20.0, 0.0, 0.0, 0.0, 0.0, 0.0], "pose": "home"}
+    assert d["map"] is None and d["workspace"] is None and d["poses"] == ["home"]
 
 
 #: (id, file text, the message after "FILE: ")
@@ -85,8 +99,27 @@ BAD = [
     ("not-a-mapping", with_load(FIG5, "load: [0 N, -2 kN, 0 N*m]"),
      "load: must be a mapping (key: value lines), not a list ['0 N', '-2 kN', '0 N*m']"),
     ("spatial", with_load(SPATIAL, "load: {wrench: [0 N, 0 N, -2 kN, 0 N*m, 0 N*m, 0 N*m]}"),
-     "load: the loaded case is planar in this version"),
-    ("puu3", with_load(PUU, "load: {wrench: [0 N, -2 kN, 0 N*m]}"), "load: the loaded case is planar in this version"),
+     "load: the loaded case is for planar and puu3 descriptions (not spatial in this version)"),
+    # the puu3 form: {wrench: 6 entries, pose: home | [x, y, z]}
+    ("puu3-short-wrench", with_load(PUU, "load: {wrench: [0 N, -2 kN, 0 N*m]}"),
+     "load.wrench: must hold 6 entries [f_x, f_y, f_z (N), m_x, m_y, m_z (N*m)], not 3 (['0 N', '-2 kN', '0 N*m'])"),
+    ("puu3-zero-load", with_load(PUU, "load: {wrench: [0 N, 0 N, 0 N, 0 N*m, 0 N*m, 0 N*m]}"),
+     "load.wrench: must not be zero (the loaded case needs a load)"),
+    ("puu3-unknown-key", with_load(PUU, "load: {wrench: [20 N, 0 N, 0 N, 0 N*m, 0 N*m, 0 N*m], poses: home}"),
+     "load.poses: unknown key (did you mean 'pose'?); allowed here: wrench, pose"),
+    ("puu3-elements", with_load(PUU, "load: {wrench: [20 N, 0 N, 0 N, 0 N*m, 0 N*m, 0 N*m], elements: 8}"),
+     "load.elements: is for planar descriptions only (the 3-PUU's loaded case uses Li & Xu's joint-space "
+     "springs, no beam elements): remove it"),
+    ("puu3-force-as-moment", with_load(PUU, "load: {wrench: [20 N, 0 N, 0 N, 5 N, 0 N*m, 0 N*m]}"),
+     "load.wrench[3]: unit 'N' is a force, expected a moment (N*m) (got '5 N')"),
+    ("puu3-missing-wrench", with_load(PUU, "load: {pose: home}"), "load.wrench: missing (required)"),
+    ("puu3-short-pose", with_load(PUU, "load: {wrench: [20 N, 0 N, 0 N, 0 N*m, 0 N*m, 0 N*m], pose: [0 mm, 0 mm]}"),
+     "load.pose: must hold 3 entries, not 2 (['0 mm', '0 mm'])"),
+    ("puu3-pose-word", with_load(PUU, "load: {wrench: [20 N, 0 N, 0 N, 0 N*m, 0 N*m, 0 N*m], pose: origin}"),
+     "load.pose: must be home or [x, y, z] (m), not 'origin'"),
+    ("puu3-pose-out-of-reach", with_load(PUU, "load: {wrench: [20 N, 0 N, 0 N, 0 N*m, 0 N*m, 0 N*m], pose: [0, 0, 0]}"),
+     "load.pose: [0.0, 0.0, 0.0] m is out of reach: an actuator leaves its stroke |d_i| <= 0.1 m "
+     "(d = [-0.123154 -0.123154 -0.123154])"),
 ]
 
 
@@ -216,11 +249,54 @@ def test_load_beyond_the_limit_point_is_a_warning_not_a_crash(tmp_path):
 
 # ----------------------------------------------------------------------------- the 3-PUU
 def _puu_desc(wrench, pose="home"):
-    """The puu3 example with a load block in the normalised form ``loaded_case`` reads (the schema of
-    this version does not read a puu3 ``load`` block yet: it is added to the normalised description)."""
+    """The puu3 example with a load block in the normalised form ``loaded_case`` reads."""
     d = loads(PUU)
     d["load"] = {"wrench": list(map(float, wrench)), "pose": pose}
     return d
+
+
+def test_puu3_load_block_reaches_the_analysis():
+    text = with_load(PUU, "load: {wrench: [0 N, 0 N, -200 N, 0 N*m, 0 N*m, 0 N*m], pose: [20 mm, 0 mm, -240 mm]}")
+    d = loads(text)
+    r = analysis.loaded_case(build(d), d, limit=False)
+    assert r == analysis.loaded_case(build(d), _puu_desc([0, 0, -200, 0, 0, 0], [0.02, 0.0, -0.24]), limit=False)
+    assert r["status"] == "ok" and r["pose"] == [0.02, 0.0, -0.24] and r["elements"] is None
+
+
+def test_puu3_components_of_round_off_get_no_relative_difference():
+    d = loads(PUU_LOADED)
+    r = analysis.loaded_case(build(d), d, limit=False)
+    lin = np.abs(np.array(r["linear"]) * np.array([1.0] * 3 + [r["size"]] * 3))
+    small = lin <= analysis.ROUND_OFF_COMPONENT * np.linalg.norm(lin)
+    assert small.tolist() == [False, True, True, True, False, True]     # x and the tilt about y only
+    assert [x is None for x in r["component_difference"]] == small.tolist()
+    i = [0, 4]
+    np.testing.assert_allclose(np.array(r["component_difference"])[i].astype(float),
+                               (np.array(r["deformed"])[i] - np.array(r["linear"])[i]) / np.array(r["linear"])[i],
+                               rtol=1e-12)
+
+
+def test_puu3_example_warns_with_the_computed_percentage(tmp_path):
+    d = loads(PUU_LOADED)
+    r = analysis.loaded_case(build(d), d, limit=False)
+    s, dd, lam = r["stiffness_difference"], r["displacement_difference"], r["stiffness_ratios"]
+    assert s > 0.05 and dd < 0.05                 # 20 N: the stiffness changes, the deflection hardly
+    status, lines = check(tmp_path, PUU_LOADED)
+    assert status == 0
+    assert lines == [
+        f"{W}load: the tangent stiffness under the load differs from the linear stiffness by {100 * s:.3g} % "
+        f"along some direction (K_T / K from {lam[0]:.4g} to {lam[-1]:.4g}), over 5 %: the linear stiffness "
+        "does not hold at this load",
+        f"{tmp_path / 'd.yaml'}: ok, 1 warning"]
+    # a tenth of the load: under the threshold, no warning
+    small = PUU_LOADED.replace("wrench: [20 N, 0 N, 0 N,", "wrench: [1 N, 0 N, 0 N,")
+    assert small != PUU_LOADED
+    assert check(tmp_path, small) == (0, [f"{tmp_path / 'd.yaml'}: ok, 0 warnings"])
+    # beyond the limit point (about 1.7 kN): a warning, not a crash
+    big = PUU_LOADED.replace("wrench: [20 N, 0 N, 0 N,", "wrench: [3 kN, 0 N, 0 N,")
+    status, lines = check(tmp_path, big)
+    assert status == 0 and len(lines) == 2
+    assert lines[0].startswith(f"{W}load.wrench: the load is beyond the first limit point at load factor ")
 
 
 def test_puu3_loaded_case_equals_the_package_called_directly():
@@ -310,3 +386,34 @@ def test_report_page_of_a_load_beyond_the_limit(tmp_path):
     assert page.index("1 plausibility warning") < page.index("<h2>Under load</h2>") < page.index(
         f"<b>The load is beyond the first limit point at load factor {f:.4g}")
     assert "Traceback" not in page and "Error" not in page
+
+
+def test_report_page_shows_the_puu3_loaded_case(tmp_path):
+    src = tmp_path / "puu3-loaded.yaml"
+    src.write_text(PUU_LOADED, encoding="utf-8")
+    out = tmp_path / "out" / "puu3-loaded.html"
+    out.parent.mkdir()
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        assert main(["report", str(src), "-o", str(out)]) == 0
+    lines = err.getvalue().strip().splitlines()
+    assert len(lines) == 2 and lines[0].startswith(f"{W}load: the tangent stiffness under the load differs")
+    assert ", 1 warning (" in lines[1], lines
+    res = read_results(out.with_suffix(".ipynb"))["loaded"]
+    d = loads(PUU_LOADED)
+    assert res == analysis.jsonable(analysis.loaded_case(build(d), d))
+    from stiffkit.display import fmt_html
+    from stiffkit.puu import loaded as puu_loaded
+    model = build(d)
+    eq = puu_loaded.equilibrium(model, model.home(), [20.0, 0, 0, 0, 0, 0])
+    np.testing.assert_allclose(res["deformed"], eq.x, rtol=1e-10)
+    page = out.read_text()
+    assert page.index("1 plausibility warning") < page.index("<h2>The machine</h2>") < page.index(
+        "<h2>Under load</h2>")
+    assert page.index("<h2>Under load</h2>") < page.index("Displacement of P: linear and under load")
+    for text in ("under the load</caption>", "Linear stiffness K", "deformed equilibrium", "linear, C w",
+                 "How far the linear result holds", "pose of P", "f<sub>z</sub>", "θ<sub>y</sub> (rad)",
+                 "the leg length l", f"{fmt_html(res['limit_factor'], 4)} × the load (the first limit point"):
+        assert text in page, text
+    assert "beam elements per flexible link" not in page
+    assert "Traceback" not in page and "array(" not in page

@@ -353,7 +353,8 @@ def loaded_html(ld: dict | None, kind: str = "planar") -> str:
         return f"<p><em>No loaded case given (key <code>load</code>, e.g. <code>{example}</code>).</em></p>"
     n = len(ld["wrench"])
     ll, lu, dl, du = LABELS[n]
-    w = ", ".join(f"{a} = {fmt(v, u)}" for a, v, u in zip(ll, ld["wrench"], lu))
+    lab = _sd.label_html
+    w = ", ".join(f"{lab(a)} = {fmt(v, u)}" for a, v, u in zip(ll, ld["wrench"], lu))
     if ld["limit_factor"] is not None:
         limit = (f"{_sd.fmt_html(ld['limit_factor'], 4)} × the load (the first limit point: the tangent "
                  "stiffness stops being positive definite)")
@@ -363,7 +364,7 @@ def loaded_html(ld: dict | None, kind: str = "planar") -> str:
         limit = "not searched"
     rows = [("load at P", w)]
     if ld.get("pose") is not None:
-        rows.append(("pose of P", "(" + ", ".join(fmt(v, "m") for v in ld["pose"]) + ")"))
+        rows.append(("pose of P (unloaded)", "(" + ", ".join(_cells(ld["pose"], ["m"] * 3)) + ")"))
     if ld.get("elements") is not None:
         rows.append(("beam elements per flexible link", str(ld["elements"])))
     rows += [("Newton iterations", "—" if ld["iterations"] is None else str(ld["iterations"])),
@@ -374,17 +375,17 @@ def loaded_html(ld: dict | None, kind: str = "planar") -> str:
                      f"<b>{_e(ld['reason'][:1].upper() + ld['reason'][1:])}.</b> The linear result above stands "
                      "alone; there is no tangent stiffness at this load.</p>")
         return "".join(parts)
-    head = [""] + [f"{a} ({b})" for a, b in zip(dl, du)]
+    head = [""] + [lab(f"{a} ({b})") for a, b in zip(dl, du)]
     lin = ld["linear"] if ld["linear"] is not None else [None] * n
     drows = [["<b>linear, C w</b>"] + _cells(lin, du), ["<b>deformed equilibrium</b>"] + _cells(ld["deformed"], du),
              ["<b>relative difference</b>"] + [_percent(x) for x in (ld["component_difference"] or [None] * n)]]
-    parts.append(_table([_e(h) for h in head], drows, "Displacement of P: linear and under load"))
+    parts.append(_table(head, drows, "Displacement of P: linear and under load"))
     parts.append('<div style="display:flex;flex-wrap:wrap;gap:1.5em">'
                  f'<div>{matrix_html(ld["stiffness"], "stiffness", "Linear stiffness K")}</div>'
                  f'<div>{matrix_html(ld["tangent"], "stiffness", "Tangent stiffness K_T under the load")}</div>'
                  "</div>")
     K, KT = np.asarray(ld["stiffness"], float), np.asarray(ld["tangent"], float)
-    diag = ", ".join(f"{a}: {_percent((KT[i, i] - K[i, i]) / K[i, i]) if K[i, i] else '—'}"
+    diag = ", ".join(f"{lab(a)}: {_percent((KT[i, i] - K[i, i]) / K[i, i]) if K[i, i] else '—'}"
                      for i, a in enumerate(dl))
     lam = ld["stiffness_ratios"]
     ratios = "— (K is not positive definite)" if lam is None else \
