@@ -10,7 +10,6 @@ Needs Chromium (``make browser-deps``); skipped only when it is absent.
 """
 from __future__ import annotations
 
-import base64
 import io
 import json
 import os
