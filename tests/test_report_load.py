@@ -411,7 +411,8 @@ def test_report_page_shows_the_puu3_loaded_case(tmp_path):
     assert page.index("1 plausibility warning") < page.index("<h2>The machine</h2>") < page.index(
         "<h2>Under load</h2>")
     assert page.index("<h2>Under load</h2>") < page.index("Displacement of P: linear and under load")
-    for text in ("under the load</caption>", "Linear stiffness K", "deformed equilibrium", "linear, C w",
+    for text in ("Tangent stiffness K<sub>T</sub> under the load", "Linear stiffness K", "deformed equilibrium",
+                 "linear, C w",
                  "How far the linear result holds", "pose of P", "f<sub>z</sub>", "θ<sub>y</sub> (rad)",
                  "the leg length l", f"{fmt_html(res['limit_factor'], 4)} × the load (the first limit point"):
         assert text in page, text
