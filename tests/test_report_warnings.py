@@ -85,10 +85,15 @@ def test_warning_lines(case, text, expected, tmp_path, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["m.yaml"]
 
 
+#: examples that show a warning on purpose -> the key paths warned about (puu3-loaded: Li & Xu's 20 N
+#: changes the tangent stiffness by over 5 %, the point of that example)
+EXPECTED_WARNINGS = {"puu3-loaded.yaml": ["load"]}
+
+
 @pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.yaml")), ids=lambda p: p.name)
 def test_examples_have_no_warning(path):
     d = loads(path.read_text())
-    assert plausibility.check(d, build(d)) == []
+    assert [w["path"] for w in plausibility.check(d, build(d))] == EXPECTED_WARNINGS.get(path.name, [])
 
 
 def test_scaled_condition_ignores_units():

@@ -22,6 +22,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = sorted((ROOT / "examples").glob("*.yaml"))
+#: examples that show plausibility warnings on purpose -> how many (as tests/test_report_warnings.py)
+EXPECTED_WARNINGS = {"puu3-loaded.yaml": 1}
 
 pytestmark = pytest.mark.skipif(os.environ.get("STIFFKIT_WHEEL_CHECK") != "1",
                                 reason="builds and installs the wheel: run by `make wheel-check`")
@@ -90,7 +92,9 @@ def test_report_of_every_example(installed, example, tmp_path):
                       "--no-progress"]), env=installed["env"], timeout=1800, cwd=tmp_path)
     elapsed = time.perf_counter() - t0
     assert r.returncode == 0, r.stderr
-    assert re.fullmatch(rf"wrote {re.escape(str(out))}: K_\w+ .*, 0 warnings \(.*\)\n", r.stderr), r.stderr
+    n = EXPECTED_WARNINGS.get(example.name, 0)
+    assert re.fullmatch(rf"(stiffkit report: warning: .*\n){{{n}}}wrote {re.escape(str(out))}: K_\w+ .*, "
+                        rf"{n} warnings? \(.*\)\n", r.stderr), r.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted([out.name, example.stem + ".ipynb"])
     page = out.read_text()
     assert "stiffkit report" in page and "Traceback" not in page
