@@ -5,7 +5,7 @@ The fixtures are small HTML pages under tools/browser/fixtures/: ``good/`` (ever
 to a temporary site with ``_static`` pointing at web-assets/ (MathJax and the widget manager), a page with
 this checkout's own path and a player over the frame budget join the bad ones, and a page with a real
 ``stiffkit.player`` player joins the good ones. Both sites are checked in one run of check.mjs (one browser,
-no screenshots, three pages at a time: most of a page's time is waiting).
+no screenshots; two pages at a time, as for the book: more did not pay on the 2-core machine under load).
 Needs Chromium (``make browser-deps``); skipped only when it is absent.
 """
 from __future__ import annotations
@@ -98,7 +98,7 @@ def sites(tmp_path_factory):
     (site / "bad" / "budget-over.html").write_text(_budget_page())
     (site / "good" / "player.html").write_text(_player_page())
     out = tmp / "report.json"
-    proc = subprocess.run(["node", str(BROWSER / "check.mjs"), str(site), "--no-screenshots", "--jobs", "3",
+    proc = subprocess.run(["node", str(BROWSER / "check.mjs"), str(site), "--no-screenshots",
                            "--chapters", "good/notebooks/,bad/notebooks/", "--json", str(out)],
                           capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert out.exists(), f"check.mjs wrote no report:\n{proc.stdout}\n{proc.stderr}"
