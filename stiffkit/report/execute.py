@@ -2,12 +2,22 @@
 
 :func:`run` is the whole of ``stiffkit report``: it checks the output target
 (``output.check_target``) and reads and validates the description
-(:mod:`.schema`) before any work, builds and evaluates the model once
-(:func:`.build.check_model`) so that bad input fails before anything is
-executed, fills the template (:mod:`.template`), executes it in a fresh
-kernel of the interpreter that runs this code (``sys.executable``, whatever
-kernelspecs are installed), and writes ``REPORT.html`` and ``REPORT.ipynb``
-with ``output.write_all``: both or neither, no temporary file left.
+(:mod:`.schema`) before any work, starts a fresh kernel of the interpreter
+that runs this code (``sys.executable``, whatever kernelspecs are installed),
+which imports the report's modules while it boots (:mod:`.preload`), builds
+and evaluates the model once meanwhile (:func:`.build.check_model`) so that
+bad input fails before anything is executed (the kernel is then killed),
+fills the template (:mod:`.template`), executes it in that kernel, and
+writes ``REPORT.html`` and ``REPORT.ipynb`` with ``output.write_all``: both
+or neither, no temporary file left.
+
+Where the time of a report goes (2-core machine, warm, a planar example): the
+kernel's start-up and imports, about 2 s of CPU (ipykernel 0.5 s; numpy,
+sympy and scipy through the engines and matplotlib 1.5 s; numba for the
+3-PUU 0.7 s), then the cells, mostly the figures (0.3-0.6 s each); the
+command's own work (validation, the model check, the notebook, the page)
+runs on the other core while the kernel boots.  ``benchmarks/bench_report.py``
+prints the figures.
 """
 from __future__ import annotations
 
