@@ -11,7 +11,8 @@
 //                precomputed players of stiffkit.player) and its first ipywidgets slider are moved with
 //                the keyboard, one step and then to the end, and the images of their panel compared.
 // Every violation is printed under its page with the offending text. A full-page screenshot of each page
-// (as a reader first sees it, dropdowns closed) is saved under the screenshot folder.
+// (as a reader first sees it, dropdowns closed) is saved under the screenshot folder; the source listings
+// of sphinx.ext.viewcode (_modules/) are checked by every rule but get no screenshot.
 //
 // usage: node check.mjs <html dir> <screenshot dir> [--json FILE] [--chapters PREFIX] [--only REGEX] [--jobs N]
 //   --json FILE       also write {page: [{rule, text}, ...]} to FILE
@@ -194,7 +195,10 @@ async function checkPage(context, rel) {
   }
   const tLoaded = Date.now();
   const name = rel.replace(/\.html$/, "").replace(/[\\/]/g, "__");
-  if (!noShots) await page.screenshot({ path: path.join(shots, `${name}.png`), fullPage: true });
+  // the highlighted source listings of sphinx.ext.viewcode (_modules/) get every rule but no screenshot:
+  // about 60 pages of code, half the check's time, nothing on them a screenshot would show that the rules miss
+  const listing = rel.split(path.sep).join("/").startsWith("_modules/");
+  if (!noShots && !listing) await page.screenshot({ path: path.join(shots, `${name}.png`), fullPage: true });
 
   // the rules read everything a reader can open: unfold dropdowns and hidden cells first
   await page.evaluate(async () => {
