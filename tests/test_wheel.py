@@ -39,9 +39,31 @@ def _kernel(cmd):
     return cmd if lock == "none" else ["flock", lock, *cmd]
 
 
+def _ready(base: Path) -> dict | None:
+    """The venv of an earlier run in ``base`` (``STIFFKIT_WHEEL_VENV_DIR``), or None."""
+    if not (base / "installed").is_file():
+        return None
+    venv = base / "venv"
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "VIRTUAL_ENV", "JUPYTER"))}
+    env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '')}"
+    return {"wheel": next((base / "dist").glob("stiffkit-*.whl")), "venv": venv, "env": env, "base": base}
+
+
 @pytest.fixture(scope="module")
 def installed(tmp_path_factory):
-    base = tmp_path_factory.mktemp("wheel")
+    # make test installs the wheel in one step (kernel-free, beside the notebook runs) and runs the
+    # reports in a later one (under the notebook lock): both name the same STIFFKIT_WHEEL_VENV_DIR
+    shared = os.environ.get("STIFFKIT_WHEEL_VENV_DIR")
+    if shared:
+        base = Path(shared).resolve()
+        found = _ready(base)
+        if found:
+            return found
+        import shutil
+        shutil.rmtree(base, ignore_errors=True)
+        base.mkdir(parents=True)
+    else:
+        base = tmp_path_factory.mktemp("wheel")
     dist = base / "dist"
     t0 = time.perf_counter()
     r = _run([sys.executable, "-m", "pip", "wheel", str(ROOT), "--no-deps", "--quiet", "--disable-pip-version-check",
@@ -57,6 +79,7 @@ def installed(tmp_path_factory):
              timeout=1200, env=env)
     assert r.returncode == 0, r.stderr
     print(f"\nwheel built and installed in {time.perf_counter() - t0:.1f} s")
+    (base / "installed").write_text(str(wheel))
     return {"wheel": wheel, "venv": venv, "env": env, "base": base}
 
 

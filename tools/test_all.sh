@@ -5,8 +5,9 @@
 # runs one step at a time under the notebook lock (/tmp/stiffkit-nb.lock); everything else runs beside it:
 #
 #   kernel lane  nbval ─ book: execute ─ classroom test (JupyterLab)        each step under the lock
-#   other lane   unit (kernel-free) ─ unit (kernel tests, under the lock) ─ [book executed] ─ book: HTML
-#                ─ browser check ─ wheel check (install kernel-free, each report under the lock)
+#   other lane   unit (kernel-free) ─ wheel: build and install ─ unit (kernel tests, under the lock)
+#                ─ [book executed] ─ book: HTML ─ browser check ─ wheel: a report of every example (each
+#                under the lock)
 #
 # Each step's output goes to _build/test-logs/<step>.log; a line per step is printed as it ends, and the
 # log of every failed step is printed at the end. Exit status: 0 when every step passed.
@@ -39,8 +40,13 @@ kernel_lane() {
   step classroom-test "${MAKE_Q[@]}" lab-check
 }
 
+WHEEL=(env STIFFKIT_WHEEL_CHECK=1 STIFFKIT_WHEEL_VENV_DIR=_build/wheel-venv STIFFKIT_NB_LOCK="$LOCK"
+       .venv/bin/python -m pytest tests/test_wheel.py -q -s)
 other_lane() {
   step unit "${MAKE_Q[@]}" unit-pure
+  # the wheel check in two steps: build and install it now (no kernel), its reports later (under the lock)
+  rm -rf _build/wheel-venv
+  step wheel-install "${WHEEL[@]}" -k "not report_of_every_example"
   step unit-kernel flock "$LOCK" "${MAKE_Q[@]}" unit-kernel
   while [[ ! -e "$LOGS/.executed" && ! -e "$LOGS/.execute-failed" ]]; do sleep 1; done
   if [[ -e "$LOGS/.executed" ]] && step book-html tools/build_book.sh --html && step book-extras tools/lab/after_book.sh; then
@@ -49,7 +55,7 @@ other_lane() {
     echo "book not built: browser check skipped" | tee -a "$LOGS/summary"
     echo "browser-check (not run)" >>"$LOGS/failed"
   fi
-  step wheel-check env STIFFKIT_NB_LOCK="$LOCK" "${MAKE_Q[@]}" wheel-check
+  step wheel-reports "${WHEEL[@]}" -k report_of_every_example
 }
 
 echo "make test: two lanes (kernels one at a time under $LOCK); logs in $LOGS/"
