@@ -10,7 +10,8 @@ Prints, for every file in examples/:
   byte-code yet): target <= 5 s.  Builds the wheel and downloads the dependencies (a few minutes).
 
 Every report starts a kernel: run it under the notebook lock,
-``flock /tmp/stiffkit-nb.lock .venv/bin/python benchmarks/bench_report.py [--fresh] [--runs N]``;
+``flock /tmp/stiffkit-nb.lock .venv/bin/python benchmarks/bench_report.py [--fresh] [--runs N]``, or
+with ``--lock /tmp/stiffkit-nb.lock`` (the lock around each report only, its wait not timed);
 ``--source DIR`` times the package of another checkout (``git archive COMMIT | tar -x -C DIR``) in this
 venv, to compare before and after a change.
 The figures depend on the load of the machine: the load average is printed with them.
@@ -43,14 +44,23 @@ def command(source: Path | None) -> tuple[list[str], dict | None]:
     return [sys.executable, "-m", "stiffkit"], env
 
 
+#: with --lock: the command runs under ``flock LOCK`` and is timed inside it (the wait is not counted)
+LOCK: str | None = None
+_TIMER = ("import subprocess, sys, time; t = time.perf_counter(); r = subprocess.run(sys.argv[1:]); "
+          "sys.stdout.write(f'\\n{time.perf_counter() - t}\\n'); sys.exit(r.returncode)")
+
+
 def timed(cmd: list[str], env: dict | None = None, **kw) -> float:
+    kernel = "--check" not in cmd
+    if LOCK and kernel:
+        cmd = ["flock", LOCK, sys.executable, "-c", _TIMER, *cmd]
     t0 = time.perf_counter()
     # in a scratch directory: `python -m` puts the working directory first on sys.path
     r = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=tempfile.gettempdir(), **kw)
     dt = time.perf_counter() - t0
     if r.returncode != 0:
         raise SystemExit(f"{' '.join(cmd)} failed ({r.returncode}): {r.stderr.strip().splitlines()[-1:]}")
-    return dt
+    return float(r.stdout.strip().splitlines()[-1]) if LOCK and kernel else dt
 
 
 def largest_accepted(tmp: Path) -> Path:
@@ -87,7 +97,11 @@ def main() -> None:
     ap.add_argument("--source", type=Path, default=None,
                     help="run `python -m stiffkit` from this checkout (e.g. an older commit, to compare)")
     ap.add_argument("--no-check", action="store_true", help="skip the --check timings")
+    ap.add_argument("--lock", metavar="FILE", help="take this flock around each report only (not around the "
+                    "wheel build and install of --fresh), e.g. /tmp/stiffkit-nb.lock; the wait is not timed")
     args = ap.parse_args()
+    global LOCK
+    LOCK = args.lock
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
         cmd, env = command(args.source)
