@@ -23,7 +23,7 @@ def test_engine_equals_chapter_2_closed_form():
 def test_optimiser_matches_the_hand_solution_at_the_papers_compliance():
     c = max(closed_form_compliance(PAPER))
     cf = closed_form_optimum(c)
-    num = optimise_sections(c, starts=1)                   # seed 0: its one start reaches the optimum
+    num = optimise_sections(c, starts=1)                   # one start, from the stiffest sections
     assert cf["inside"] and num["feasible"]
     np.testing.assert_allclose(num["mass"], cf["mass"], rtol=1e-5)
     assert num["largest"] <= c * (1 + 1e-8)

@@ -26,7 +26,7 @@ link only sees A = h w; then a Lagrange multiplier on
 
     >>> from stiffkit.design.planar import closed_form_optimum, optimise_sections
     >>> cf = closed_form_optimum(2.0e-7)
-    >>> num = optimise_sections(2.0e-7, starts=1, seed=3)
+    >>> num = optimise_sections(2.0e-7, starts=1)
     >>> bool(abs(num["mass"] / cf["mass"] - 1) < 1e-4)
     True
 """
@@ -94,6 +94,11 @@ def link_mass(hw: Any, density: float = DENSITY) -> float:
     return float(density * sum(L * h * w for L, (h, w) in zip(_LENGTHS, hw)))
 
 
+#: a design is feasible when its largest compliance exceeds c_max by at most this fraction (SLSQP's
+#: constraint accuracy at ftol 1e-8)
+FEASIBLE_TOL = 1e-8
+
+
 def optimise_sections(c_max: float, k_drive: float = K_DRIVE, bounds: tuple = SECTION_BOUNDS,
                       density: float = DENSITY, starts: int = 6, seed: int = 0) -> dict[str, Any]:
     """Least link mass with max eig C_tt(P) <= c_max, numerically (planar engine + SLSQP).
@@ -104,7 +109,10 @@ def optimise_sections(c_max: float, k_drive: float = K_DRIVE, bounds: tuple = SE
         Bound on the largest compliance of P under a pure force (m/N); must
         exceed the drives' own share L^2 / K_J.
     starts : int
-        Seeded random starts (the best feasible result is returned).
+        Number of SLSQP starts; the best feasible result is returned. The first starts from the
+        stiffest sections (every h and w at the upper bound: feasible whenever any design is, so a
+        single start already converges from inside the feasible set); the others from seeded random
+        sections.
 
     Returns
     -------
@@ -137,19 +145,19 @@ def optimise_sections(c_max: float, k_drive: float = K_DRIVE, bounds: tuple = SE
     best = None
     nfev = 0
     zb = [(math.log(lo), math.log(hi))] * 8
-    for _ in range(int(starts)):
-        z0 = rng.uniform(math.log(lo), math.log(hi), 8)
+    for k in range(int(starts)):
+        z0 = np.full(8, math.log(hi)) if k == 0 else rng.uniform(math.log(lo), math.log(hi), 8)
         r = minimize(mass, z0, method="SLSQP", bounds=zb, constraints=[{"type": "ineq", "fun": cons}],
-                     options={"maxiter": 300, "ftol": 1e-10})
+                     options={"maxiter": 300, "ftol": 1e-8})   # 1e-10: "constraints incompatible" at times
         nfev += int(r.nfev)
-        if cons(r.x) >= -1e-9 and (best is None or r.fun < best.fun):
+        if cons(r.x) >= -FEASIBLE_TOL and (best is None or r.fun < best.fun):
             best = r
     if best is None:
         raise InvalidParameterError("c_max", c_max, "no start converged to a feasible design")
     hw = unpack(best.x)
     C = compliance_at_P(hw, k_drive)
     return {"hw": hw, "mass": link_mass(hw, density), "C_tt": C, "largest": float(np.linalg.eigvalsh(C)[-1]),
-            "feasible": bool(cons(best.x) >= -1e-9), "evaluations": nfev}
+            "feasible": bool(cons(best.x) >= -FEASIBLE_TOL), "evaluations": nfev}
 
 
 def closed_form_optimum(c_max: float, k_drive: float = K_DRIVE, bounds: tuple = SECTION_BOUNDS,
