@@ -8,7 +8,7 @@ ASSETS := web-assets/.versions
 NODE_CHECK := tools/browser/node_modules/playwright-core/package.json
 NBVAL  := --nbval-lax --nbval-current-env --nbval-sanitize-with .nbval-sanitize.cfg --nbval-cell-timeout=300
 
-.PHONY: venv assets browser-deps book test unit unit-pure unit-kernel nbval browser-check benchmarks clean kernel lab lab-check install-check wheel-check
+.PHONY: venv warm assets browser-deps book test unit unit-pure unit-kernel nbval browser-check benchmarks clean kernel lab lab-check install-check wheel-check
 
 venv: $(STAMP)
 
@@ -22,6 +22,13 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	$(PY) -m ipykernel install --sys-prefix --name python3 >/dev/null
 	$(MAKE) --no-print-directory kernel
+	touch $@
+
+# numba's on-disk cache of the 3-PUU kernels, compiled once (20-40 s), so that a chapter's first run does not
+# wait; `make book` and `make lab` need it, make test warms it at the start of its second lane
+WARM := $(VENV)/.numba-warm
+warm: $(WARM)
+$(WARM): $(STAMP) stiffkit/puu/kernels.py stiffkit/puu/design_kernel.py
 	$(PY) tools/lab/warm_numba.py
 	touch $@
 
@@ -31,7 +38,7 @@ kernel:
 	@echo "kernel: Python (stiffkit) -> $(CURDIR)/$(PY)"
 
 # the classroom: JupyterLab on notebooks/ (loopback, token; prints the URL)
-lab: venv assets kernel
+lab: venv assets kernel warm
 	$(PY) tools/lab/warm_numba.py
 	tools/lab/lab.sh
 
@@ -50,7 +57,7 @@ $(NODE_CHECK): tools/browser/package.json tools/browser/package-lock.json
 	cd tools/browser && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --silent
 	touch $@
 
-book: venv assets
+book: venv assets warm
 	tools/build_book.sh
 	tools/lab/after_book.sh
 	@echo "The book: $(CURDIR)/_build/html/index.html"

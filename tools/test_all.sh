@@ -5,7 +5,7 @@
 # runs one step at a time under the notebook lock (/tmp/stiffkit-nb.lock); everything else runs beside it:
 #
 #   kernel lane  nbval ─ book: execute ─ classroom test (JupyterLab)        each step under the lock
-#   other lane   unit (kernel-free) ─ wheel: build and install ─ unit (kernel tests, under the lock)
+#   other lane   numba cache ─ unit (kernel-free) ─ wheel: build and install ─ unit (kernel tests, under the lock)
 #                ─ [book executed] ─ book: HTML ─ browser check ─ wheel: a report of every example (each
 #                under the lock)
 #
@@ -43,6 +43,7 @@ kernel_lane() {
 WHEEL=(env STIFFKIT_WHEEL_CHECK=1 STIFFKIT_WHEEL_VENV_DIR=_build/wheel-venv STIFFKIT_NB_LOCK="$LOCK"
        .venv/bin/python -m pytest tests/test_wheel.py -q -s)
 other_lane() {
+  step numba-warm "${MAKE_Q[@]}" warm
   step unit "${MAKE_Q[@]}" unit-pure
   # the wheel check in two steps: build and install it now (no kernel), its reports later (under the lock)
   rm -rf _build/wheel-venv
