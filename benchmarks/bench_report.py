@@ -75,9 +75,13 @@ def largest_accepted(tmp: Path) -> Path:
 def bench(stiffkit: list[str], tmp: Path, label: str, runs: int, env: dict | None = None,
           check: bool = True) -> None:
     print(f"\n{label} ({' '.join(stiffkit)})   load average {os.getloadavg()[0]:.1f}")
+    reports(stiffkit, tmp, runs, env)        # first: in a fresh venv the first report is the first run at all
     for f in (EXAMPLES + [largest_accepted(tmp)]) if check else []:
         t = min(timed(stiffkit + ["report", str(f), "--check"], env) for _ in range(3))
         print(f"  --check {f.name:28s} {t:6.2f} s   (target < 1 s)")
+
+
+def reports(stiffkit: list[str], tmp: Path, runs: int, env: dict | None) -> None:
     print("  report (first run, then the warm runs: median and worst; targets: first <= 5 s after installation, "
           "warm <= 2.5 s)")
     for f in EXAMPLES:
