@@ -68,10 +68,10 @@ unit: venv
 # the two halves of `make unit` that make test runs apart: kernel-free (beside the notebook runs) and the
 # tests that start kernels (tests/conftest.py: KERNEL_FILES; under the notebook lock)
 unit-pure: venv
-	STIFFKIT_NO_KERNELS=1 $(PY) -m pytest tests --doctest-modules stiffkit -q -m "not kernel"
+	STIFFKIT_NO_KERNELS=1 $(PY) -m pytest tests --doctest-modules stiffkit -q -m "not kernel" --durations=15
 
 unit-kernel: venv
-	$(PY) -m pytest tests -q -m kernel
+	$(PY) -m pytest tests -q -m kernel --durations=15
 
 # panels live under nbval (one frame each): the precomputed players are built and checked by the book
 # build, the browser check and tests/test_player.py
