@@ -23,7 +23,7 @@ Per leg i (rows of J: ``(k_i, b_i x k_i) / (k_i . h_i)`` and ``(0, r_i)``):
   twist;
 * at both ends of the leg the same force ``N_i k_i`` and moment ``M_i r_i``
   (the load of the part towards the platform on the part towards the base,
-  as :mod:`.internal`): the leg is a two-force member with a couple, so its
+  as ``stiffkit.report.internal``): the leg is a two-force member with a couple, so its
   torsion ``T_i = M_i (k_i . r_i)`` and bending moment ``M_b,i = |M_i| |k_i x
   r_i|`` are constant along it, and the largest bending moment is ``M_b,i``;
 * the passive U joints (axes s_2 = s_5 fixed on the slider and the platform,
