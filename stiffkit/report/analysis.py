@@ -253,7 +253,6 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
     ('ok', 0.315, 0.0085)
     """
     from .. import loaded
-    from ..errors import ConvergenceError, LimitLoadError
     ld = desc.get("load")
     if ld is None:
         return None
@@ -269,38 +268,10 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
                "displacement_difference": None, "component_difference": None, "stiffness_ratios": None,
                "stiffness_difference": None, "size": float(mech.l), "limit_factor": None,
                "limit_search": LIMIT_SEARCH if limit else None}
-        try:
-            eq = puu_loaded.equilibrium(mech, pose, w)
-        except LimitLoadError as exc:
-            out.update(status="limit", limit_factor=exc.factor,
-                       reason=f"the load is beyond the first limit point at load factor {exc.factor:.4g}: "
-                              "there is no stable equilibrium under it (a buckling-type limit)")
-            return out
-        except ConvergenceError as exc:
-            out.update(status="no-convergence", reason=f"the deformed equilibrium was not found: {exc.reason}")
-            return out
-        except InvalidParameterError as exc:
-            out.update(status="invalid", reason=f"no loaded equilibrium: {exc.reason}")
-            return out
-        KT = np.asarray(eq.tangent, float)
-        d = eq.displacement
-        lam = _stiffness_ratios(K, KT)
-        out.update(deformed=d.tolist(), iterations=int(eq.iterations), tangent=KT.tolist(),
-                   stiffness_ratios=lam,
-                   stiffness_difference=None if lam is None else float(max(abs(x - 1.0) for x in lam)))
-        if lin is not None:
-            dl = np.asarray(lin, float)
-            scale = np.array([1.0, 1.0, 1.0] + [out["size"]] * 3)
-            n_lin = float(np.linalg.norm(dl * scale))
-            if n_lin > 0:
-                out["displacement_difference"] = float(np.linalg.norm((d - dl) * scale) / n_lin)
-            out["component_difference"] = _relative(d, dl, scale)
-        if limit:
-            try:
-                out["limit_factor"] = float(puu_loaded.limit_load_factor(mech, pose, w, max_factor=LIMIT_SEARCH))
-            except (InvalidParameterError, ConvergenceError):
-                out["limit_factor"] = None
-        return out
+        return _finish_loaded(out, K, lin, lambda: puu_loaded.equilibrium(mech, pose, w),
+                              lambda eq: eq.tangent, [1.0, 1.0, 1.0] + [out["size"]] * 3,
+                              (lambda: puu_loaded.limit_load_factor(mech, pose, w, max_factor=LIMIT_SEARCH))
+                              if limit else None)
     w = np.asarray(ld["wrench"], float)
     n = int(ld["elements"])
     K = np.asarray(mech.stiffness(), float)
@@ -311,9 +282,23 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
            "component_difference": None, "stiffness_ratios": None, "stiffness_difference": None,
            "size": _size(desc), "limit_factor": None,
            "limit_search": LIMIT_SEARCH if limit else None}
+    return _finish_loaded(out, K, lin, lambda: loaded.equilibrium(mech, w, elements=n),
+                          lambda eq: eq.tangent(), [1.0, 1.0, out["size"]],
+                          (lambda: loaded.limit_load_factor(mech, w, elements=n, max_factor=LIMIT_SEARCH))
+                          if limit else None)
+
+
+def _finish_loaded(out: dict, K: np.ndarray, lin: Any, solve, tangent, scale, limit_factor) -> dict:
+    """The loaded case's equilibrium, tangent, differences and limit factor into ``out`` (both kinds).
+
+    ``solve()`` returns the equilibrium, ``tangent(eq)`` its tangent stiffness, ``scale`` weighs the
+    displacement components (rotations times ``size``), ``limit_factor()`` (or None: not searched) the
+    load factor of the first limit point.
+    """
+    from ..errors import ConvergenceError, LimitLoadError
     try:
-        eq = loaded.equilibrium(mech, w, elements=n)
-        KT = np.asarray(loaded.tangent_stiffness(mech, w, elements=n), float)
+        eq = solve()
+        KT = np.asarray(tangent(eq), float)
     except LimitLoadError as exc:
         out.update(status="limit", limit_factor=exc.factor,
                    reason=f"the load is beyond the first limit point at load factor {exc.factor:.4g}: there "
@@ -325,21 +310,20 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
     except InvalidParameterError as exc:
         out.update(status="invalid", reason=f"no loaded equilibrium: {exc.reason}")
         return out
-    d = eq.displacement
+    d = np.asarray(eq.displacement, float)
     lam = _stiffness_ratios(K, KT)
     out.update(deformed=d.tolist(), iterations=int(eq.iterations), tangent=KT.tolist(), stiffness_ratios=lam,
                stiffness_difference=None if lam is None else float(max(abs(x - 1.0) for x in lam)))
     if lin is not None:
         dl = np.asarray(lin, float)
-        r = d - dl
-        scale = np.array([1.0, 1.0, out["size"]])
+        scale = np.asarray(scale, float)
         n_lin = float(np.linalg.norm(dl * scale))
         if n_lin > 0:
-            out["displacement_difference"] = float(np.linalg.norm(r * scale) / n_lin)
+            out["displacement_difference"] = float(np.linalg.norm((d - dl) * scale) / n_lin)
         out["component_difference"] = _relative(d, dl, scale)
-    if limit:
+    if limit_factor is not None:
         try:
-            out["limit_factor"] = float(loaded.limit_load_factor(mech, w, elements=n, max_factor=LIMIT_SEARCH))
+            out["limit_factor"] = float(limit_factor())
         except (InvalidParameterError, ConvergenceError):
             out["limit_factor"] = None
     return out
