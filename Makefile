@@ -74,12 +74,20 @@ unit-kernel: venv
 	$(PY) -m pytest tests -q -m kernel --durations=15
 
 # panels live under nbval (one frame each): the precomputed players are built and checked by the book
-# build, the browser check and tests/test_player.py
+# build, the browser check and tests/test_player.py. make test runs it as
+# `make nbval NBVAL_PANELS=player NBVAL_RECORD=_build/executed/notebooks`: the chapters' players are built
+# and each executed chapter is recorded for the book (tools/nbval_record.py), so a chapter runs once for both
+NBVAL_PANELS ?= live
+NBVAL_RECORD ?=
 nbval: venv
-	STIFFKIT_PANELS=live $(PY) -m pytest $(NBVAL) notebooks -q
+	STIFFKIT_PANELS=$(NBVAL_PANELS) PYTHONPATH=tools $(PY) -m pytest $(NBVAL) \
+	  $(if $(NBVAL_RECORD),-p nbval_record --record-executed $(NBVAL_RECORD)) notebooks -q
 
+# every page of the built book in headless Chromium, with a full-page screenshot of each in
+# _build/screenshots/ (to look at); make test runs it with BROWSER_SHOTS=no (the same rules, no screenshots)
+BROWSER_SHOTS ?= yes
 browser-check: browser-deps
-	node tools/browser/check.mjs _build/html _build/screenshots
+	node tools/browser/check.mjs _build/html _build/screenshots $(if $(filter no,$(BROWSER_SHOTS)),--no-screenshots)
 
 # the classroom in a real browser: JupyterLab from the venv, every chapter Run All, sliders, no raw MyST
 # (under the notebook lock, as tools/build_book.sh; STIFFKIT_NB_LOCK=none when the caller holds it)

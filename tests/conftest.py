@@ -14,6 +14,7 @@ import pytest
 
 KERNEL_FILES = {
     "test_execute_notebooks.py",
+    "test_nbval_record.py",
     "test_report.py",
     "test_report_errors.py",
     "test_report_load.py",

@@ -15,15 +15,19 @@
 # The execute step runs under the notebook lock (/tmp/stiffkit-nb.lock): two kernels at once stall this 2-core
 # machine, and two builds in one tree would delete each other's _build/src. The script takes the lock
 # itself (do not wrap it in the same flock: it would wait for itself); STIFFKIT_NB_LOCK=none skips it.
-# usage: tools/build_book.sh [--execute | --html]   (default: both steps; make test runs them apart so that
-#        the HTML step, which starts no kernel, runs outside the lock beside the next kernel step)
+# usage: tools/build_book.sh [--execute | --execute-rest | --html]   (default: --execute, then --html)
+#   make test runs the steps apart, so that the HTML step, which starts no kernel, runs outside the lock
+#   beside the next kernel step; and it executes the chapters only once, under nbval, which records each
+#   executed chapter in _build/executed/notebooks/ (tools/nbval_record.py): --execute-rest then executes
+#   only the other notebook pages (the intro) and stages the book from both.
 set -euo pipefail
 mode=all
 case "${1:-}" in
   --execute) mode=execute ;;
+  --execute-rest) mode=rest ;;
   --html) mode=html ;;
   "") ;;
-  *) echo "build_book: unknown option $1 (use --execute, --html or nothing)" >&2; exit 2 ;;
+  *) echo "build_book: unknown option $1 (use --execute, --execute-rest, --html or nothing)" >&2; exit 2 ;;
 esac
 self="$(cd "$(dirname "$0")" && pwd)/$(basename "$0")"
 cd "$(dirname "$self")/.."
@@ -39,13 +43,17 @@ report() {
     "$((SECONDS - executed)) s, total $((SECONDS - start)) s (exit $status)"
 }
 trap report EXIT
-if [[ "$mode" != html ]]; then
+if [[ "$mode" == all || "$mode" == execute ]]; then
   rm -rf _build/html _build/jupyter_execute _build/.doctrees _build/src _build/executed
   mkdir -p _build/reports
   .venv/bin/python tools/execute_notebooks.py --out _build/executed --stage _build/src
+elif [[ "$mode" == rest ]]; then
+  rm -rf _build/html _build/jupyter_execute _build/.doctrees _build/src
+  mkdir -p _build/reports
+  .venv/bin/python tools/execute_notebooks.py --out _build/executed --stage _build/src --recorded notebooks
 fi
 executed=$SECONDS
-[[ "$mode" == execute ]] && exit 0
+[[ "$mode" == execute || "$mode" == rest ]] && exit 0
 [[ -d _build/src ]] || { echo "build_book: _build/src is missing: run tools/build_book.sh --execute first" >&2; exit 1; }
 rm -rf _build/html _build/.doctrees
 .venv/bin/jupyter-book build _build/src --path-output . -W -n --keep-going --builder html

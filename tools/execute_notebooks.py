@@ -339,6 +339,10 @@ def main(argv=None) -> int:
     ap.add_argument("--retries", type=int, default=1, help="retries of a notebook that stalled")
     ap.add_argument("--stage", metavar="DIR", help="lay out the book source in DIR (after execution)")
     ap.add_argument("--no-execute", action="store_true", help="only stage (needs earlier executed copies)")
+    ap.add_argument("--recorded", metavar="FOLDER", action="append", default=[],
+                    help="the notebooks under this source folder (e.g. notebooks) were executed by nbval with "
+                         "tools/nbval_record.py: take their copies from --out (each must exist and be newer "
+                         "than its source) and execute only the other pages (make test)")
     ap.add_argument("--one", nargs=2, metavar=("SRC", "DEST"), help=argparse.SUPPRESS)
     ap.add_argument("--pidfile", help=argparse.SUPPRESS)
     ap.add_argument("pages", nargs="*", help="execute only these notebooks (paths); default: every one in the toc")
@@ -358,6 +362,17 @@ def main(argv=None) -> int:
         if unknown:
             ap.error("not a notebook of the table of contents: " + ", ".join(map(str, sorted(unknown))))
         pages = [p for p in pages if p in wanted]
+    if args.recorded:
+        recorded = [p for p in pages if p.relative_to(root).parts[0] in args.recorded]
+        out = Path(args.out).resolve()
+        for src in recorded:
+            copy = (out / src.relative_to(root)).with_suffix(".ipynb")
+            if not copy.is_file() or copy.stat().st_mtime < src.stat().st_mtime:
+                print(f"no nbval record of {src.relative_to(root)} at {copy} (or older than its source): run "
+                      "nbval with -p nbval_record --record-executed first (tools/test_all.sh)", file=sys.stderr)
+                return 1
+        print(f"{len(recorded)} notebooks executed by nbval (recorded copies in {out})")
+        pages = [p for p in pages if p not in recorded]
     status = 0
     if not args.no_execute:
         status = execute_all(pages, root, Path(args.out).resolve(), args.kernel, args.cell_timeout,

@@ -2,13 +2,17 @@
 # `make test`: every test of the project, in two lanes on this 2-core machine.
 #
 # Two Jupyter kernels at once stall these machines (TOOLCHAIN-NOTES), so everything that starts a kernel
-# runs one step at a time under the notebook lock (/tmp/stiffkit-nb.lock); everything else runs beside it:
+# runs one step at a time under the notebook lock (/tmp/stiffkit-nb.lock), in the kernel lane; everything
+# else runs beside it, in the other lane:
 #
-#   kernel lane  nbval ─ book: execute ─ classroom test (JupyterLab)        each step under the lock
-#   other lane   numba cache ─ unit (kernel-free) ─ wheel: build and install ─ unit (kernel tests, under the lock)
-#                ─ [book executed] ─ book: HTML ─ browser check ─ wheel: a report of every example (each
-#                under the lock)
+#   kernel lane  nbval (records the executed chapters) ─ book: execute the intro, stage ─ classroom test
+#                (JupyterLab) ─ unit tests that start kernels ─ wheel: a report of every example
+#   other lane   numba cache ─ unit (kernel-free) ─ wheel: build and install ─ [book staged] ─ book: HTML ─
+#                extras ─ browser check (no screenshots: `make browser-check` takes them)
 #
+# Each chapter is executed once for both the test and the book: nbval runs it (panels as precomputed
+# players, STIFFKIT_PANELS=player) and tools/nbval_record.py writes the executed copy the book is built from
+# (a chapter is recorded only when all its cells passed). `make book` executes with tools/execute_notebooks.py.
 # Each step's output goes to _build/test-logs/<step>.log; a line per step is printed as it ends, and the
 # log of every failed step is printed at the end. Exit status: 0 when every step passed.
 # BLAS and numba use one thread each: two lanes on two cores (speed is measured in benchmarks/).
@@ -34,29 +38,42 @@ step() {
   return $status
 }
 
-kernel_lane() {
-  step nbval flock "$LOCK" "${MAKE_Q[@]}" nbval
-  if step book-execute tools/build_book.sh --execute; then touch "$LOGS/.executed"; else touch "$LOGS/.execute-failed"; fi
-  step classroom-test "${MAKE_Q[@]}" lab-check
-}
-
 WHEEL=(env STIFFKIT_WHEEL_CHECK=1 STIFFKIT_WHEEL_VENV_DIR=_build/wheel-venv STIFFKIT_NB_LOCK="$LOCK"
        .venv/bin/python -m pytest tests/test_wheel.py -q -s)
+# wait_for NAME: until the other lane has marked NAME done (0) or failed (1)
+wait_for() {
+  while [[ ! -e "$LOGS/.$1" && ! -e "$LOGS/.$1-failed" ]]; do sleep 1; done
+  [[ -e "$LOGS/.$1" ]]
+}
+mark() { if [[ $2 == 0 ]]; then touch "$LOGS/.$1"; else touch "$LOGS/.$1-failed"; fi; }
+
+kernel_lane() {
+  rm -rf _build/executed
+  step nbval flock "$LOCK" "${MAKE_Q[@]}" nbval NBVAL_PANELS=player NBVAL_RECORD=_build/executed/notebooks
+  if step book-execute tools/build_book.sh --execute-rest; then mark staged 0; else mark staged 1; fi
+  step classroom-test "${MAKE_Q[@]}" lab-check
+  step unit-kernel flock "$LOCK" "${MAKE_Q[@]}" unit-kernel
+  if wait_for wheel; then
+    step wheel-reports "${WHEEL[@]}" -k report_of_every_example
+  else
+    echo "wheel not installed: its reports skipped" | tee -a "$LOGS/summary"
+    echo "wheel-reports (not run)" >>"$LOGS/failed"
+  fi
+}
+
 other_lane() {
   step numba-warm "${MAKE_Q[@]}" warm
   step unit "${MAKE_Q[@]}" unit-pure
   # the wheel check in two steps: build and install it now (no kernel), its reports later (under the lock)
   rm -rf _build/wheel-venv
   step wheel-install "${WHEEL[@]}" -k "not report_of_every_example"
-  step unit-kernel flock "$LOCK" "${MAKE_Q[@]}" unit-kernel
-  while [[ ! -e "$LOGS/.executed" && ! -e "$LOGS/.execute-failed" ]]; do sleep 1; done
-  if [[ -e "$LOGS/.executed" ]] && step book-html tools/build_book.sh --html && step book-extras tools/lab/after_book.sh; then
-    step browser-check "${MAKE_Q[@]}" browser-check
+  mark wheel $?
+  if wait_for staged && step book-html tools/build_book.sh --html && step book-extras tools/lab/after_book.sh; then
+    step browser-check "${MAKE_Q[@]}" browser-check BROWSER_SHOTS=no
   else
     echo "book not built: browser check skipped" | tee -a "$LOGS/summary"
     echo "browser-check (not run)" >>"$LOGS/failed"
   fi
-  step wheel-reports "${WHEEL[@]}" -k report_of_every_example
 }
 
 echo "make test: two lanes (kernels one at a time under $LOCK); logs in $LOGS/"

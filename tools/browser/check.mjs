@@ -137,13 +137,13 @@ async function checkPage(context, rel) {
   const problems = [];
   const started = Date.now();
   const page = await context.newPage();
-  await page.route("**/*", (route) => {
-    const url = new URL(route.request().url());
+  // requests to other hosts: Chromium resolves no host but the local server (--host-resolver-rules below),
+  // so such a request fails at once; it is reported here (no request interception: it slowed every page)
+  page.on("request", (req) => {
+    const url = new URL(req.url());
     if (url.origin !== origin && url.protocol !== "data:" && url.protocol !== "blob:") {
-      problems.push({ rule: "request", text: `request to another host: ${route.request().url()}` });
-      return route.abort();
+      problems.push({ rule: "request", text: `request to another host: ${req.url()}` });
     }
-    return route.continue();
   });
   page.on("requestfailed", (req) => {
     if (new URL(req.url()).origin === origin) {
@@ -233,7 +233,8 @@ try {
   const browser = await chromium.launch({
     executablePath: chromiumPath,
     args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-      "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"],
+      "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
+      "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1"],
   });
   const list = pages(root).filter((p) => !only || new RegExp(only).test(p));
   const byRule = {};
