@@ -26,14 +26,21 @@ export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THRE
 MAKE_Q=(make --no-print-directory)
 t_start=$SECONDS
 
-# step NAME CMD...: run CMD with its output in the step's log; one summary line when it ends
+# step NAME CMD...: run CMD with its output in the step's log; one summary line when it ends, with the wall
+# time and the CPU time of the step's processes (user + system, of every process it waited for: on two cores
+# the sum of the CPU times over both lanes, halved, is the least wall time make test can take)
 step() {
   local name=$1 t=$SECONDS status
   shift
-  "$@" >"$LOGS/$name.log" 2>&1
+  python3 -c 'import resource, subprocess, sys
+status = subprocess.call(sys.argv[2:])
+u = resource.getrusage(resource.RUSAGE_CHILDREN)
+open(sys.argv[1], "w").write(f"{u.ru_utime + u.ru_stime:.0f}")
+sys.exit(status)' "$LOGS/.$name.cpu" "$@" >"$LOGS/$name.log" 2>&1
   status=$?
-  printf '%-22s %5d s   %s   (%s)\n' "$name" $((SECONDS - t)) "$([[ $status == 0 ]] && echo ok || echo "FAILED, exit $status")" \
-    "$(tail -n 1 "$LOGS/$name.log" | cut -c1-90)" | tee -a "$LOGS/summary"
+  printf '%-16s %5d s  cpu %4s s   %s   (%s)\n' "$name" $((SECONDS - t)) "$(cat "$LOGS/.$name.cpu" 2>/dev/null || echo ?)" \
+    "$([[ $status == 0 ]] && echo ok || echo "FAILED, exit $status")" \
+    "$(tail -n 1 "$LOGS/$name.log" | cut -c1-80)" | tee -a "$LOGS/summary"
   [[ $status == 0 ]] || echo "$name" >>"$LOGS/failed"
   return $status
 }
@@ -51,7 +58,7 @@ kernel_lane() {
   rm -rf _build/executed
   step nbval flock "$LOCK" "${MAKE_Q[@]}" nbval NBVAL_PANELS=player NBVAL_RECORD=_build/executed/notebooks
   if step book-execute tools/build_book.sh --execute-rest; then mark staged 0; else mark staged 1; fi
-  step classroom-test "${MAKE_Q[@]}" lab-check
+  step classroom-test env LAB_SHOTS=top "${MAKE_Q[@]}" lab-check
   step unit-kernel flock "$LOCK" "${MAKE_Q[@]}" unit-kernel
   if wait_for wheel; then
     step wheel-reports "${WHEEL[@]}" -k report_of_every_example
@@ -84,7 +91,8 @@ o=$!
 wait $k $o
 
 echo
-echo "make test: $(( (SECONDS - t_start) / 60 )) min $(( (SECONDS - t_start) % 60 )) s"
+echo "make test: $(( (SECONDS - t_start) / 60 )) min $(( (SECONDS - t_start) % 60 )) s" \
+  "(cpu $(awk '{s += $1} END {print s + 0}' "$LOGS"/.*.cpu 2>/dev/null) s over all steps)"
 if [[ -s "$LOGS/failed" ]]; then
   while read -r name; do
     [[ -f "$LOGS/$name.log" ]] || continue

@@ -39,6 +39,9 @@ const chapters = (args.length ? args.map((a) => path.relative(repo, path.resolve
     .map((f) => `notebooks/${f}`));
 const RUN_TIMEOUT = Number(process.env.LAB_RUN_TIMEOUT ?? 420) * 1000;
 const SLIDER_TIMEOUT = 20000;
+// LAB_SHOTS=full (make lab-check): each chapter's screenshot is the whole notebook (a viewport as tall as
+// it, up to 32000 px: seconds per chapter); LAB_SHOTS=top (make test): the first 900 px; panels always
+const FULL_SHOTS = (process.env.LAB_SHOTS ?? "full") !== "top";
 const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
 
 // jupyterlab-myst logs these while it renders cell by cell; the rendered page is right (MARKUP.md)
@@ -320,7 +323,7 @@ async function runChapter(page, rel) {
     if (!changed) problems.push(`panel ${i + 1}: moving its first slider with the keyboard did not change its figure within ${SLIDER_TIMEOUT / 1000} s`);
   }
 
-  // the whole notebook in one picture: a viewport as tall as the notebook
+  // the whole notebook in one picture: a viewport as tall as the notebook (LAB_SHOTS=top: its first screen)
   const h = await page.evaluate(() => {
     const nb = window.jupyterapp.shell.currentWidget.content.node;
     const cands = [nb, nb.closest(".jp-WindowedPanel-outer"), nb.querySelector(".jp-WindowedPanel-outer"),
@@ -328,9 +331,12 @@ async function runChapter(page, rel) {
     for (const e of cands) e.scrollTop = 0;  // from the top: the title first
     return Math.max(...cands.map((e) => e.scrollHeight));
   });
-  await page.setViewportSize({ width: 1280, height: Math.min(Math.max(900, h + 150), 32000) });
-  await page.waitForTimeout(800);
+  if (FULL_SHOTS) {
+    await page.setViewportSize({ width: 1280, height: Math.min(Math.max(900, h + 150), 32000) });
+    await page.waitForTimeout(800);
+  }
   await page.screenshot({ path: path.join(shots, `${name}.png`) });
+  const checked = Date.now();
 
   const slow = cells.filter((c) => c.seconds !== null && c.seconds > 5).map((c) => `cell ${c.index} ${c.seconds.toFixed(1)} s (${c.first.slice(0, 50)})`);
   // close the notebook without saving (autosave is off; its outputs are not written) and stop its kernel
@@ -341,7 +347,8 @@ async function runChapter(page, rel) {
   });
   await shutdownKernels();
   current = null;
-  return { name, kernelName, problems, noise, sliderReport, slow, openS: (opened - t0) / 1000, runS: (ran - opened) / 1000 };
+  return { name, kernelName, problems, noise, sliderReport, slow, openS: (opened - t0) / 1000, runS: (ran - opened) / 1000,
+    checkS: (checked - ran) / 1000, closeS: (Date.now() - checked) / 1000 };
 }
 
 let failures = 0;
@@ -370,7 +377,8 @@ try {
     }
     const ok = r.problems.length === 0;
     if (!ok) failures++;
-    console.log(`${ok ? "ok  " : "FAIL"} ${r.name}: opened in ${r.openS.toFixed(1)} s, Run All ${r.runS.toFixed(1)} s, kernel ${r.kernelName ?? "?"}`);
+    console.log(`${ok ? "ok  " : "FAIL"} ${r.name}: opened in ${r.openS.toFixed(1)} s, Run All ${r.runS.toFixed(1)} s, ` +
+      `checks and screenshots ${(r.checkS ?? 0).toFixed(1)} s, closed in ${(r.closeS ?? 0).toFixed(1)} s, kernel ${r.kernelName ?? "?"}`);
     for (const s of r.sliderReport) console.log(`       ${s}`);
     if (r.slow.length) console.log(`       cells over 5 s: ${r.slow.join("; ")}`);
     for (const p of r.problems) console.log(`     - ${p}`);
