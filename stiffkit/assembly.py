@@ -79,10 +79,9 @@ import random
 from typing import Any, Sequence
 
 import numpy as np
-import scipy.linalg
-import sympy as sp
 
-from .checks import is_infinite, is_symbolic, check_stiffness
+from .checks import _basic, check_stiffness, is_infinite, is_symbolic, is_sympy_matrix
+from .checks import sp  # sympy, imported on first use
 from .errors import InvalidParameterError, ShapeError, SingularStiffnessError
 
 __all__ = [
@@ -105,14 +104,14 @@ Matrix = Any  # numpy.ndarray of float, or sympy.Matrix
 # --------------------------------------------------------------------------- helpers
 def is_symbolic_matrix(M: Any) -> bool:
     """True when ``M`` is a sympy matrix (or a nested list holding a sympy expression)."""
-    if isinstance(M, sp.MatrixBase):
+    if is_sympy_matrix(M):
         return True
     if isinstance(M, np.ndarray):
-        return M.dtype == object and any(isinstance(v, sp.Basic) for v in M.flat)
+        return M.dtype == object and any(_basic(v) for v in M.flat)
     if isinstance(M, (list, tuple)):
         return any(is_symbolic_matrix(v) if isinstance(v, (list, tuple, np.ndarray, sp.MatrixBase))
-                   else isinstance(v, sp.Basic) for v in M)
-    return isinstance(M, sp.Basic)
+                   else _basic(v) for v in M)
+    return _basic(M)
 
 
 def as_matrix(name: str, M: Any, symbolic: bool, size: int | None = None) -> Matrix:
@@ -434,7 +433,7 @@ def stiffness_sum(stiffnesses: Sequence[Matrix]) -> Matrix:
     total = stiffnesses[0]
     for K in stiffnesses[1:]:
         total = total + K
-    if isinstance(total, sp.MatrixBase):
+    if is_sympy_matrix(total):
         return cancel_entries(total)
     return 0.5 * (total + total.T)
 
@@ -491,6 +490,7 @@ def _nullspace_of_rows(U: Matrix, n: int, symbolic: bool) -> Matrix:
         return sp.Matrix.hstack(*[cancel_entries(b) for b in basis])
     if U.shape[1] == 0:
         return np.eye(n)
+    import scipy.linalg      # here, not at the top: a numeric mechanism without passive joints never needs it
     return scipy.linalg.null_space(U.T)
 
 

@@ -18,12 +18,57 @@ from __future__ import annotations
 
 import math
 import numbers
+import sys
 from typing import Any
 
 import numpy as np
-import sympy as sp
 
 from .errors import InvalidParameterError, ShapeError
+
+
+class _LazySympy:
+    """``sympy``, imported on the first attribute access (``sp.Matrix``, ``sp.oo``, ...).
+
+    The engines write ``sp.X`` as before; a numeric-only computation never
+    touches it, so ``stiffkit report --check`` and a numeric report do not pay
+    sympy's import (0.4-0.5 s).  A sympy object can only exist once sympy is
+    imported, so :func:`is_symbolic` of anything is False until then without
+    importing it.
+
+    >>> from stiffkit.checks import sp
+    >>> sp.Rational(1, 3) + sp.Rational(2, 3)
+    1
+    """
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("__"):
+            raise AttributeError(name)
+        import sympy
+        value = getattr(sympy, name)
+        setattr(self, name, value)          # later look-ups are plain attribute reads
+        return value
+
+    def __repr__(self) -> str:
+        return "<sympy, imported on first use>"
+
+
+#: sympy, imported on first use (see :class:`_LazySympy`)
+sp: Any = _LazySympy()
+
+
+def sympy_loaded() -> bool:
+    """True once sympy has been imported (only then can a value be a sympy object)."""
+    return "sympy" in sys.modules
+
+
+def _basic(value: Any) -> bool:
+    """``isinstance(value, sympy.Basic)`` without importing sympy."""
+    return "sympy" in sys.modules and isinstance(value, sp.Basic)
+
+
+def is_sympy_matrix(value: Any) -> bool:
+    """``isinstance(value, sympy.MatrixBase)`` without importing sympy."""
+    return "sympy" in sys.modules and isinstance(value, sp.MatrixBase)
 
 __all__ = [
     "is_symbolic",
@@ -40,16 +85,18 @@ __all__ = [
 
 def is_symbolic(value: Any) -> bool:
     """True for a sympy object that is not a plain number (or for sympy's oo)."""
+    if not sympy_loaded():
+        return False
     if isinstance(value, sp.MatrixBase):
         return any(is_symbolic(v) for v in value)
-    return isinstance(value, sp.Basic) and not (
+    return _basic(value) and not (
         isinstance(value, sp.Number) and value.is_finite
     )
 
 
 def is_infinite(value: Any) -> bool:
     """True for ``math.inf``, ``numpy.inf`` and ``sympy.oo``."""
-    if isinstance(value, sp.Basic):
+    if _basic(value):
         return value == sp.oo
     try:
         return math.isinf(float(value)) and float(value) > 0
@@ -61,7 +108,7 @@ def _as_scalar(name: str, value: Any) -> float | sp.Expr:
     """A Python float or a sympy expression, or an InvalidParameterError."""
     if isinstance(value, (bool, np.bool_)):
         raise InvalidParameterError(name, value, "must be a number, not a bool")
-    if isinstance(value, sp.Basic):
+    if _basic(value):
         if not isinstance(value, sp.Expr):
             raise InvalidParameterError(name, value, "must be a sympy expression")
         if value.is_extended_real is False or value.has(sp.nan, sp.zoo):
@@ -84,7 +131,7 @@ def _as_scalar(name: str, value: Any) -> float | sp.Expr:
 def check_real(name: str, value: Any) -> float | sp.Expr:
     """A finite real number or a sympy expression."""
     x = _as_scalar(name, value)
-    if is_infinite(x) or (not isinstance(x, sp.Basic) and math.isinf(x)):
+    if is_infinite(x) or (not _basic(x) and math.isinf(x)):
         raise InvalidParameterError(name, value, "must be finite")
     return x
 
@@ -95,7 +142,7 @@ def check_positive(name: str, value: Any) -> float | sp.Expr:
     Used for lengths, moduli, areas and second moments of area.
     """
     x = check_real(name, value)
-    if isinstance(x, sp.Basic):
+    if _basic(x):
         if x.is_positive is False:
             raise InvalidParameterError(name, value, "must be > 0")
         return x
@@ -107,7 +154,7 @@ def check_positive(name: str, value: Any) -> float | sp.Expr:
 def check_nonnegative(name: str, value: Any) -> float | sp.Expr:
     """A finite number >= 0, or a sympy expression not known to be negative."""
     x = check_real(name, value)
-    if isinstance(x, sp.Basic):
+    if _basic(x):
         if x.is_nonnegative is False:
             raise InvalidParameterError(name, value, "must be >= 0")
         return x
@@ -120,9 +167,9 @@ def check_stiffness(name: str, value: Any) -> float | sp.Expr:
     """A joint stiffness: >= 0, where 0 is passive and ``inf``/``oo`` rigid."""
     x = _as_scalar(name, value)
     if is_infinite(x):
-        return sp.oo if isinstance(x, sp.Basic) else math.inf
+        return sp.oo if _basic(x) else math.inf
     reason = "must be >= 0 (0 is a passive joint, inf a rigid one)"
-    if isinstance(x, sp.Basic):
+    if _basic(x):
         if x.is_nonnegative is False:
             raise InvalidParameterError(name, value, reason)
         return x
@@ -135,7 +182,7 @@ def check_compliance(name: str, value: Any) -> float | sp.Expr:
     """A compliance: finite and >= 0, where 0 is a rigid element."""
     x = _as_scalar(name, value)
     reason = "must be finite and >= 0 (0 is a rigid element)"
-    if isinstance(x, sp.Basic):
+    if _basic(x):
         if x == sp.oo or x.is_nonnegative is False:
             raise InvalidParameterError(name, value, reason)
         return x

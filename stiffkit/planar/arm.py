@@ -21,7 +21,8 @@ from __future__ import annotations
 from typing import Any, Sequence
 
 import numpy as np
-import sympy as sp
+
+from ..checks import is_sympy_matrix, sp  # sympy, imported on first use
 
 from .. import assembly
 from ..checks import check_real, check_stiffness, is_infinite, is_symbolic
@@ -187,7 +188,7 @@ class Arm:
         else:
             CL = self.link_compliance(j - 1)
             R = self.relative_rotation(j)
-        if sym or isinstance(J, sp.MatrixBase):
+        if sym or is_sympy_matrix(J):
             return element_compliance(sp.Matrix(J), sp.Matrix(CL), sp.Matrix(R))
         return element_compliance(J, CL, R)
 

@@ -25,7 +25,8 @@ import math
 from typing import Any
 
 import numpy as np
-import sympy as sp
+
+from ..checks import is_sympy_matrix, sp  # sympy, imported on first use
 
 from ..checks import check_positive, check_stiffness, is_infinite, is_symbolic
 from ..errors import InvalidParameterError
@@ -196,7 +197,7 @@ def element_compliance(joint: Any, link: Any, R: Any) -> Any:
     (3, 3) ndarray or sympy.Matrix
         ``C*_ij`` in frame ``Sigma_ij``.
     """
-    if any(isinstance(M, sp.MatrixBase) for M in (joint, link, R)):
+    if any(is_sympy_matrix(M) for M in (joint, link, R)):
         J, CL, Rm = sp.Matrix(joint), sp.Matrix(link), sp.Matrix(R)
         return (J + Rm.T * CL * Rm).applyfunc(sp.expand)
     J, CL, Rm = (np.asarray(M, dtype=float) for M in (joint, link, R))

@@ -14,7 +14,8 @@ from __future__ import annotations
 from typing import Any, Sequence
 
 import numpy as np
-import sympy as sp
+
+from ..checks import is_sympy_matrix, sp  # sympy, imported on first use
 
 from .. import assembly
 from ..checks import check_instances
@@ -147,7 +148,7 @@ class Mechanism:
             If a pure force at ``P`` meets no stiffness in some direction.
         """
         K = self.stiffness()
-        if isinstance(K, sp.MatrixBase):
+        if is_sympy_matrix(K):
             Ktt, Kt3, k33 = K[:2, :2], K[:2, 2], sp.cancel(K[2, 2])
             if k33 == 0:
                 if any(sp.cancel(v) != 0 for v in Kt3):

@@ -23,7 +23,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-import sympy as sp
+
+from ..checks import is_sympy_matrix, sp  # sympy, imported on first use
 
 from ..checks import is_symbolic
 
@@ -75,7 +76,7 @@ def module_compliance(element: Any, G: Any) -> Any:
     G : (3, 3) ndarray or sympy.Matrix
         :func:`transfer_matrix` of element ``ij``.
     """
-    if isinstance(element, sp.MatrixBase) or isinstance(G, sp.MatrixBase):
+    if is_sympy_matrix(element) or is_sympy_matrix(G):
         E, Gm = sp.Matrix(element), sp.Matrix(G)
         return (Gm * E * Gm.T).applyfunc(sp.expand)
     G = np.asarray(G, dtype=float)

@@ -16,7 +16,6 @@ import math
 from typing import Any
 
 import numpy as np
-import scipy.linalg
 
 from .. import assembly
 from ..errors import InvalidParameterError, SingularStiffnessError
@@ -174,6 +173,7 @@ def _stiffness_ratios(K: np.ndarray, KT: np.ndarray) -> list[float] | None:
     independent of the axes; ``max |λ - 1|`` is the largest relative change of the stiffness in any direction.
     """
     try:
+        import scipy.linalg
         lam = scipy.linalg.eigh(0.5 * (KT + KT.T), 0.5 * (K + K.T), eigvals_only=True)
     except (np.linalg.LinAlgError, ValueError):
         return None

@@ -131,11 +131,12 @@ def _client(nb: Any, cwd: str, timeout: int, bar_factory: Any, km: Any = None):
                    resources={"metadata": {"path": cwd}})
 
 
-def start_kernel(cwd: str, kind: str = ""):
+def start_kernel(cwd: str, kind: str = "", load: bool = False):
     """Start a kernel of ``sys.executable`` in ``cwd`` (it boots while the caller goes on).
 
     With ``kind`` (``planar``, ``spatial``, ``puu3``) the kernel imports the
-    modules of that report's cells while it boots (:mod:`.preload`, run by
+    modules of that report's cells (with ``load``, those of the loaded case as
+    well) while it boots (:mod:`.preload`, run by
     the kernel itself as ``IPKernelApp.exec_lines``), and answers its first
     request when they are loaded.  Only one client ever talks to it
     (nbclient's): a second connection that sends a request and goes away is a
@@ -149,7 +150,7 @@ def start_kernel(cwd: str, kind: str = ""):
     """
     km = kernel_manager_class()(kernel_name="python3")
     # the modules of the report's cells, imported by the kernel itself before it serves (.preload)
-    extra = [f"--IPKernelApp.exec_lines={exec_line(kind)}"] if kind else []
+    extra = [f"--IPKernelApp.exec_lines={exec_line(kind, load)}"] if kind else []
     # no IPython history: the report's cells do not belong in the user's ~/.ipython (and no sqlite at start-up)
     extra.append("--HistoryManager.enabled=False")
     # the kernel's own stderr (its start-up warnings) is not the user's business
@@ -252,7 +253,7 @@ def run(description: str | os.PathLike, output: str | os.PathLike | None = None,
     cwd = str(out.parent.resolve())
     # the kernel boots and imports (.preload) on the other core while the model is checked here; a
     # model the engines refuse kills it before it has loaded anything
-    km = start_kernel(cwd, desc["kind"])
+    km = start_kernel(cwd, desc["kind"], load=desc.get("load") is not None)
     try:
         from .build import check_model
         model = check_model(desc)

@@ -20,40 +20,49 @@ shows the same numbers and figures.
 
 >>> exec_line("planar")
 'import stiffkit.report.preload as _skp; _skp.warm("planar"); del _skp'
+>>> exec_line("puu3", load=True)
+'import stiffkit.report.preload as _skp; _skp.warm("puu3", True); del _skp'
 """
 from __future__ import annotations
 
 import importlib
 
-__all__ = ["MODULES", "warm", "exec_line"]
+__all__ = ["MODULES", "LOAD_MODULES", "warm", "exec_line"]
 
 #: the modules the template's cells import, per kind ("" = every kind)
 MODULES = {
     "": ["numpy", "matplotlib.pyplot", "matplotlib_inline.backend_inline", "stiffkit.report.analysis",
          "stiffkit.report.build", "stiffkit.report.display", "stiffkit.report.plausibility",
          "IPython.display"],
-    "planar": ["stiffkit.planar", "stiffkit.plotting.planar", "stiffkit.report.internal", "stiffkit.loaded"],
+    "planar": ["stiffkit.planar", "stiffkit.plotting.planar", "stiffkit.report.internal"],
     "spatial": ["stiffkit.spatial", "stiffkit.plotting.spatial", "stiffkit.plotting.screws", "stiffkit.screws",
                 "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
     "puu3": ["stiffkit.puu.model", "stiffkit.puu.kernels", "stiffkit.indices", "stiffkit.plotting.puu",
              "stiffkit.plotting.screws", "stiffkit.screws", "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
 }
 
+#: the modules of the loaded case (key ``load``), only when the description has one: ``stiffkit.loaded``
+#: imports scipy, which a planar report without it never needs
+LOAD_MODULES = {"planar": ["stiffkit.loaded"], "puu3": ["stiffkit.puu.loaded"]}
 
-def exec_line(kind: str) -> str:
-    """The one line the kernel runs at start-up (``--IPKernelApp.exec_lines``) for a report of ``kind``."""
+
+def exec_line(kind: str, load: bool = False) -> str:
+    """The one line the kernel runs at start-up (``--IPKernelApp.exec_lines``) for a report of ``kind``.
+
+    ``load``: the description has a loaded case (key ``load``).
+    """
     if kind not in MODULES:
         kind = ""
-    return f'import stiffkit.report.preload as _skp; _skp.warm("{kind}"); del _skp'
+    return f'import stiffkit.report.preload as _skp; _skp.warm("{kind}"{", True" if load else ""}); del _skp'
 
 
-def warm(kind: str = "") -> None:
-    """Import the modules of a report of ``kind``; errors are ignored.
+def warm(kind: str = "", load: bool = False) -> None:
+    """Import the modules of a report of ``kind`` (and of its loaded case); errors are ignored.
 
     A module that fails to import here fails again, with its message, in the
     notebook cell that imports it.
     """
-    for name in MODULES[""] + MODULES.get(kind, []):
+    for name in MODULES[""] + MODULES.get(kind, []) + (LOAD_MODULES.get(kind, []) if load else []):
         try:
             importlib.import_module(name)
         except Exception:           # noqa: BLE001 -- the notebook's own import reports it

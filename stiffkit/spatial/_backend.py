@@ -9,7 +9,8 @@ from __future__ import annotations
 from typing import Any, Sequence
 
 import numpy as np
-import sympy as sp
+
+from ..checks import _basic, is_sympy_matrix, sp  # sympy, imported on first use
 
 from ..checks import check_real, is_symbolic
 from ..errors import InvalidParameterError, ShapeError
@@ -31,7 +32,7 @@ def any_symbolic(*values: Any) -> bool:
 
 def as_vector(name: str, value: Any, n: int = 3) -> np.ndarray | sp.Matrix:
     """A numeric ``(n,)`` float array or a symbolic ``n x 1`` sympy Matrix."""
-    if isinstance(value, sp.MatrixBase):
+    if is_sympy_matrix(value):
         entries = list(value)
         shape = value.shape
     else:
@@ -51,7 +52,7 @@ def as_vector(name: str, value: Any, n: int = 3) -> np.ndarray | sp.Matrix:
 
 def to_sym(v: Any) -> sp.Matrix | sp.Expr:
     """Convert a numeric vector/matrix/scalar to sympy (floats stay floats)."""
-    if isinstance(v, sp.MatrixBase):
+    if is_sympy_matrix(v):
         return v
     if isinstance(v, np.ndarray):
         if v.ndim == 1:
@@ -108,14 +109,14 @@ def blockdiag(a, b, *, sym: bool):
 
 def tidy(M):
     """Cancel a sympy matrix entry by entry (never a whole-matrix simplify)."""
-    if isinstance(M, sp.MatrixBase):
+    if is_sympy_matrix(M):
         return M.applyfunc(lambda e: sp.cancel(sp.together(e)) if e.free_symbols else e)
     return M
 
 
 def is_zero(expr) -> bool | None:
     """True/False when decidable, None when sympy cannot tell."""
-    if isinstance(expr, sp.Basic):
+    if _basic(expr):
         z = sp.simplify(expr)
         if z == 0:
             return True

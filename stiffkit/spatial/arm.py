@@ -26,7 +26,8 @@ import math
 from typing import Any, Sequence
 
 import numpy as np
-import sympy as sp
+
+from ..checks import is_sympy_matrix, sp  # sympy, imported on first use
 
 from .. import assembly
 from ..checks import check_real
@@ -173,7 +174,7 @@ class Arm:
                 raise InvalidParameterError(f"dh[{j}]", row, "must be (alpha, a, d, theta)")
             vals = [check_real(f"dh[{j}][{k}]", v) for k, v in enumerate(row)]
             Tj = dh_transform(*vals)
-            if sym and not isinstance(Tj, sp.MatrixBase):
+            if sym and not is_sympy_matrix(Tj):
                 Tj = sp.Matrix(Tj.tolist())
             T = (T * Tj).applyfunc(sp.trigsimp) if sym else T @ Tj
             frames.append(T)
@@ -192,7 +193,7 @@ class Arm:
 
     @property
     def symbolic(self) -> bool:
-        return (any(isinstance(p, sp.MatrixBase) for p in self.points)
+        return (any(is_sympy_matrix(p) for p in self.points)
                 or any(j.symbolic for j in self.joints)
                 or any(b is not None and b.symbolic for b in self.links))
 
@@ -234,7 +235,7 @@ class Arm:
         """
         sym = self.symbolic if sym is None else sym
         CJ = self.joint_compliance(j, i, sym=sym) if joint else None
-        if CJ is not None and isinstance(CJ, sp.MatrixBase):
+        if CJ is not None and is_sympy_matrix(CJ):
             sym = True
         CL = self.link_compliance(j - 1, sym=sym) if j > 0 else None
         return element_compliance(CJ, CL, bk.eye(3, sym=sym))
@@ -277,7 +278,7 @@ class Arm:
         """``^B C*_ij``, eq. (19): element ``j`` seen at ``point`` in base axes."""
         sym = self.symbolic if sym is None else sym
         C = self.element_compliance(j, i, joint=joint, sym=sym)
-        sym = sym or isinstance(C, sp.MatrixBase)
+        sym = sym or is_sympy_matrix(C)
         return transfer_compliance(C, bk.eye(3, sym=sym), self.offset(j, point, sym=sym))
 
     def passive_twists(self, point: Any, *, sym: bool | None = None) -> list:

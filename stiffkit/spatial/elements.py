@@ -19,7 +19,8 @@ import math
 from typing import Any
 
 import numpy as np
-import sympy as sp
+
+from ..checks import _basic, is_sympy_matrix, sp  # sympy, imported on first use
 
 from ..checks import check_positive, check_stiffness, is_infinite
 from ..errors import InvalidParameterError
@@ -75,7 +76,7 @@ class Beam:
         self.J = check_positive("J", J)
         if y_axis is not None:
             y = bk.as_vector("y_axis", y_axis)
-            sym = isinstance(y, sp.MatrixBase)
+            sym = is_sympy_matrix(y)
             if bk.is_zero(bk.norm2(y, sym=sym)) is True:
                 raise InvalidParameterError("y_axis", y_axis, "must not be the zero vector")
             y_axis = y if sym else y / np.linalg.norm(y)
@@ -264,7 +265,7 @@ class Joint:
             raise InvalidParameterError("kind", kind, "must be 'R' (revolute) or 'P' (prismatic)")
         self.kind = kind
         a = bk.as_vector("axis", axis)
-        if isinstance(a, sp.MatrixBase):
+        if is_sympy_matrix(a):
             n2 = bk.norm2(a, sym=True)
             if bk.is_zero(n2) is True:
                 raise InvalidParameterError("axis", axis, "must not be the zero vector")
@@ -286,7 +287,7 @@ class Joint:
     def passive(self) -> bool:
         """True for a zero stiffness (a free joint)."""
         k = self.stiffness
-        return bool(k == 0) if not isinstance(k, sp.Basic) else bool(k.is_zero)
+        return bool(k == 0) if not _basic(k) else bool(k.is_zero)
 
     @property
     def rigid(self) -> bool:
@@ -339,7 +340,7 @@ class Joint:
 def rotation_block(R: Any, *, sym: bool | None = None):
     """``diag(R, R)`` (6x6), the rotation of a twist or wrench (eqs. (8)-(9), (16)-(17))."""
     if sym is None:
-        sym = isinstance(R, sp.MatrixBase) or bk.any_symbolic(*np.asarray(R, dtype=object).ravel().tolist())
+        sym = is_sympy_matrix(R) or bk.any_symbolic(*np.asarray(R, dtype=object).ravel().tolist())
     R = sp.Matrix(R) if sym else np.asarray(R, dtype=float)
     return bk.blockdiag(R, R, sym=sym)
 
@@ -370,7 +371,7 @@ def element_compliance(C_joint: Any, C_link: Any, R: Any):
     -------
     ndarray (6, 6) or sympy.Matrix
     """
-    sym = any(isinstance(M, sp.MatrixBase) for M in (C_joint, C_link, R))
+    sym = any(is_sympy_matrix(M) for M in (C_joint, C_link, R))
     Rb = rotation_block(R, sym=sym)
     out = bk.zeros(6, sym=sym)
     if C_joint is not None:

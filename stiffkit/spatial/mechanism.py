@@ -13,7 +13,8 @@ from __future__ import annotations
 from typing import Any, Sequence
 
 import numpy as np
-import sympy as sp
+
+from ..checks import is_sympy_matrix, sp  # sympy, imported on first use
 
 from .. import assembly
 from ..checks import check_instances
@@ -59,7 +60,7 @@ class Mechanism:
 
     @property
     def symbolic(self) -> bool:
-        return any(a.symbolic for a in self.arms) or isinstance(self.point, sp.MatrixBase)
+        return any(a.symbolic for a in self.arms) or is_sympy_matrix(self.point)
 
     def _arm(self, i: int) -> Arm:
         if not isinstance(i, (int, np.integer)) or not 0 <= i < len(self.arms):

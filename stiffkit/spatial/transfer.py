@@ -22,7 +22,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-import sympy as sp
+
+from ..checks import is_sympy_matrix, sp  # sympy, imported on first use
 
 from ..errors import ShapeError
 from . import _backend as bk
@@ -33,10 +34,10 @@ __all__ = ["transfer_matrix", "transfer_compliance", "jacobian_ijT", "module_com
 
 
 def _prep(R: Any, P: Any):
-    sym = isinstance(R, sp.MatrixBase) or isinstance(P, sp.MatrixBase) or bk.any_symbolic(
+    sym = is_sympy_matrix(R) or is_sympy_matrix(P) or bk.any_symbolic(
         *np.asarray(R, dtype=object).ravel().tolist(), *np.asarray(P, dtype=object).ravel().tolist())
     Rm = sp.Matrix(R) if sym else np.asarray(R, dtype=float)
-    Pv = sp.Matrix(list(np.asarray(P, dtype=object).ravel()) if not isinstance(P, sp.MatrixBase) else list(P)) \
+    Pv = sp.Matrix(list(np.asarray(P, dtype=object).ravel()) if not is_sympy_matrix(P) else list(P)) \
         if sym else np.asarray(P, dtype=float).ravel()
     n = Rm.shape[0]
     if Rm.shape not in ((2, 2), (3, 3)):
@@ -93,7 +94,7 @@ def transfer_compliance(C: Any, R: Any, P: Any):
         As in :func:`transfer_matrix`.
     """
     A = transfer_matrix(R, P)
-    if isinstance(A, sp.MatrixBase) or isinstance(C, sp.MatrixBase):
+    if is_sympy_matrix(A) or is_sympy_matrix(C):
         A, C = sp.Matrix(A), sp.Matrix(C)
         return bk.tidy(A * C * A.T)
     C = np.asarray(C, dtype=float)
@@ -103,7 +104,7 @@ def transfer_compliance(C: Any, R: Any, P: Any):
 def transfer_stiffness(K: Any, R: Any, P: Any):
     """A stiffness moved like :func:`transfer_compliance`: ``A^-T K A^-1``."""
     A = transfer_matrix(R, P)
-    if isinstance(A, sp.MatrixBase) or isinstance(K, sp.MatrixBase):
+    if is_sympy_matrix(A) or is_sympy_matrix(K):
         Ai = sp.Matrix(A).inv()
         return bk.tidy(Ai.T * sp.Matrix(K) * Ai)
     Ai = np.linalg.inv(A)
@@ -129,7 +130,7 @@ def module_compliance_eq18(C: Any, R_BT: Any, R_ijT: Any, P_ijT: Any):
     Kept to show numerically that eq. (18) reduces to eq. (19).
     """
     J = jacobian_ijT(R_ijT, P_ijT)
-    sym = isinstance(J, sp.MatrixBase)
+    sym = is_sympy_matrix(J)
     Rb = rotation_block(R_BT, sym=sym)
     if sym:
         Ji = J.inv()
