@@ -1,17 +1,30 @@
-"""End-to-end: ``stiffkit report`` on the two examples (and a spatial description).
+"""End-to-end: ``stiffkit report`` on the examples (and a spatial description).
 
-Each test module run executes three report notebooks (a few seconds each); the
-3-PUU example runs on a coarse workspace grid here (the file itself asks for
-the paper's 51^3 poses).  The numbers read back from the executed notebooks
-are compared with the package's own results.
+Every report run starts a kernel (a few seconds each), so the tests share
+runs: each module-scoped fixture below is one report, read by every test
+that needs that page or its numbers.
+
+* ``fig5``: Fig. 5 of Nagai & Liu with the load block of ``fig5-loaded.yaml``
+  (the linear results and the loaded case of one page), run while a user-level
+  kernelspec called ``python3`` points at ``/bin/false`` (the report must not
+  use it);
+* ``puu``: the 3-PUU example on a coarse workspace grid (the file itself asks
+  for the paper's 51^3 poses) with the load block of ``puu3-loaded.yaml``;
+* ``spatial``, ``fig5p`` (Fig. 5 with passive joints: singular), and one run
+  each for the cantilever, the bare-number warnings and the free plate.
+
+The numbers read back from the executed notebooks are compared with the
+package's own results.
 """
 from __future__ import annotations
 
 import contextlib
 import html.parser
 import io
+import json
 import math
 import re
+import sys
 from pathlib import Path
 
 import nbformat
@@ -27,6 +40,22 @@ from stiffkit.report.execute import sha256_of
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
 SPATIAL = (EXAMPLES / "spatial-three-rods.yaml").read_text()
+FIG5 = (EXAMPLES / "fig5-nagai-liu.yaml").read_text()
+FIG5P = FIG5.replace("joints: [rigid, rigid, rigid]", "joints: [2e4 N*m/rad, passive, passive]")
+W = "stiffkit report: warning: "
+
+
+def _block(path: Path, key: str) -> str:
+    """The top-level block ``key:`` of an example file, as written there (up to the next blank line)."""
+    text = path.read_text()
+    start = text.index(f"\n{key}:") + 1
+    end = text.find("\n\n", start)
+    return text[start:end if end >= 0 else len(text)].rstrip("\n") + "\n"
+
+
+#: the load blocks of the two loaded examples
+FIG5_LOAD = _block(EXAMPLES / "fig5-loaded.yaml", "load")
+PUU_LOAD = _block(EXAMPLES / "puu3-loaded.yaml", "load")
 
 
 def _run(tmp: Path, name: str, text: str, *extra: str) -> tuple[Path, dict]:
@@ -41,9 +70,26 @@ def _run(tmp: Path, name: str, text: str, *extra: str) -> tuple[Path, dict]:
     return out, read_results(out.with_suffix(".ipynb"))
 
 
+def _messages(out: Path) -> list[str]:
+    """The command's own lines on stderr (warnings, errors, the summary), without progress bars."""
+    text = (out.parent.parent / "stderr.txt").read_text()
+    return [line for line in text.splitlines() if line.startswith(("stiffkit report:", "wrote "))]
+
+
 @pytest.fixture(scope="module")
 def fig5(tmp_path_factory):
-    return _run(tmp_path_factory.mktemp("fig5"), "fig5", (EXAMPLES / "fig5-nagai-liu.yaml").read_text())
+    tmp = tmp_path_factory.mktemp("fig5")
+    # a user-level kernelspec called python3 that points elsewhere: never used (issue 14 item 2)
+    spec = tmp / "jupyter" / "kernels" / "python3"
+    spec.mkdir(parents=True)
+    (spec / "kernel.json").write_text(json.dumps({"argv": ["/bin/false", "-f", "{connection_file}"],
+                                                  "display_name": "another python", "language": "python"}))
+    text = FIG5.rstrip("\n") + "\n\n" + FIG5_LOAD
+    assert "load:" in text and "elements: 8" in text
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("JUPYTER_PATH", str(tmp / "jupyter"))
+        mp.setenv("JUPYTER_DATA_DIR", str(tmp / "jupyter"))
+        return _run(tmp, "fig5", text)
 
 
 @pytest.fixture(scope="module")
@@ -51,12 +97,20 @@ def puu(tmp_path_factory):
     text = (EXAMPLES / "puu3-default.yaml").read_text()
     coarse = text.replace("step: 2 mm", "step: 10 mm").replace("n: 61", "n: 21")
     assert coarse != text
+    coarse = coarse.rstrip("\n") + "\n\n" + PUU_LOAD
     return _run(tmp_path_factory.mktemp("puu"), "puu3", coarse, "--progress")
 
 
 @pytest.fixture(scope="module")
 def spatial(tmp_path_factory):
     return _run(tmp_path_factory.mktemp("spatial"), "spatial", SPATIAL)
+
+
+@pytest.fixture(scope="module")
+def fig5p(tmp_path_factory):
+    """Fig. 5 with its real joints (11, 21 active, the others passive): the plate turns freely about P."""
+    assert FIG5P != FIG5
+    return _run(tmp_path_factory.mktemp("fig5p"), "fig5p", FIG5P)
 
 
 # ----------------------------------------------------------------------------- numbers
@@ -121,11 +175,16 @@ def test_puu3_leg_loads_in_the_report(puu):
             for got, want in zip(c["legs"], ref["legs"]):
                 for key in ("actuator_force", "axial", "couple", "torsion", "bending_max", "axial_stress"):
                     assert got[key] == pytest.approx(want[key], rel=1e-9, abs=1e-9 * ref["moment_scale"]), key
+                # the example gives leg_diameter: 16 mm (a solid bar: A is its area to 3 digits)
+                assert got["bending_stress"] == pytest.approx(
+                    got["bending_max"] * 0.008 / c["section"]["I"], rel=1e-12, abs=1e-300)
+                assert c["section"]["diameter"] == pytest.approx(0.016, rel=1e-15)
             np.testing.assert_allclose(c["wrench"], d["wrench"], rtol=1e-9, atol=1e-9)
     page = out.read_text()
     assert "Leg, actuator and joint loads under the load cases" in page
     assert "Li &amp; Xu&#x27;s joint-space model" in page or "Li &amp; Xu's joint-space model" in page
     assert page.count("Force and moment at each end of each leg") == 2 * 2       # poses x load cases
+    assert page.count("outer fibre of the round leg, d = 16 mm") == 2 * 2
 
 
 def test_spatial_numbers_match_the_package(spatial):
@@ -210,12 +269,10 @@ def test_progress_bar_on_stderr(puu):
     assert f"wrote {out}" in err
 
 
-def test_singular_planar_report(tmp_path):
+def test_singular_planar_report(fig5p):
     """Fig. 5 with its real joints (11, 21 active, the others passive): the plate turns freely about P."""
     from stiffkit.papers import nagai_liu as nl
-    text = (EXAMPLES / "fig5-nagai-liu.yaml").read_text().replace(
-        "joints: [rigid, rigid, rigid]", "joints: [2e4 N*m/rad, passive, passive]")
-    out, r = _run(tmp_path, "fig5p", text)
+    out, r = fig5p
     mech = nl.fig5_mechanism(nl.section("I"), joints=[2e4, 0, 0, 2e4, 0, 0])
     K = mech.stiffness()
     np.testing.assert_allclose(r["stiffness"], K, rtol=1e-12, atol=1e-12 * np.abs(K).max())
@@ -259,10 +316,8 @@ def test_bending_stress_of_a_cantilever(tmp_path):
     assert "19.531 MPa" in out.read_text()
 
 
-def test_passive_joints_carry_no_load(tmp_path):
-    text = (EXAMPLES / "fig5-nagai-liu.yaml").read_text().replace(
-        "joints: [rigid, rigid, rigid]", "joints: [2e4 N*m/rad, passive, passive]")
-    _, r = _run(tmp_path, "fig5p", text)
+def test_passive_joints_carry_no_load(fig5p):
+    _, r = fig5p
     fx = r["internal"][0]
     for a in fx["arms"]:
         for j in a["joints"]:
@@ -330,17 +385,61 @@ def test_singular_report_has_no_empty_ellipse_section(tmp_path):
     assert "No compliance ellipse" in part and "moves freely along" in part and "<img" not in part
 
 
-def test_kernel_is_this_interpreter_whatever_kernelspecs_exist(tmp_path, monkeypatch):
-    """A user-level kernelspec called python3 that points elsewhere is not used."""
-    import json
-    import sys
-    spec = tmp_path / "jupyter" / "kernels" / "python3"
-    spec.mkdir(parents=True)
-    (spec / "kernel.json").write_text(json.dumps({"argv": ["/bin/false", "-f", "{connection_file}"],
-                                                  "display_name": "another python", "language": "python"}))
-    monkeypatch.setenv("JUPYTER_PATH", str(tmp_path / "jupyter"))
-    monkeypatch.setenv("JUPYTER_DATA_DIR", str(tmp_path / "jupyter"))
-    _, r = _run(tmp_path, "fig5", (EXAMPLES / "fig5-nagai-liu.yaml").read_text())
+def test_kernel_is_this_interpreter_whatever_kernelspecs_exist(fig5):
+    """The fig5 run had a user-level kernelspec called python3 pointing at /bin/false: it was not used."""
+    out, r = fig5
+    spec = out.parent.parent / "jupyter" / "kernels" / "python3" / "kernel.json"
+    assert json.loads(spec.read_text())["argv"][0] == "/bin/false"
     import stiffkit
     assert r["environment"]["python"] == sys.executable
     assert r["environment"]["stiffkit"] == stiffkit.__file__
+
+
+# ----------------------------------------------------------------------------- the loaded case on the page
+def test_report_page_shows_the_loaded_case(fig5):
+    from stiffkit import loaded
+    from stiffkit.report.build import build
+    from stiffkit.report.schema import loads
+    out, res = fig5
+    lines = _messages(out)
+    assert len(lines) == 1 and ", 0 warnings (" in lines[0], lines
+    mech = build(loads((EXAMPLES / "fig5-loaded.yaml").read_text()))    # the same mechanism
+    w = [0.0, -10e3, 0.0]
+    np.testing.assert_allclose(res["loaded"]["deformed"], loaded.equilibrium(mech, w).displacement, rtol=1e-10)
+    np.testing.assert_allclose(res["loaded"]["tangent"], loaded.tangent_stiffness(mech, w), rtol=1e-10,
+                               atol=1e-10 * np.abs(res["loaded"]["tangent"]).max())
+    page = out.read_text()
+    assert page.index("No plausibility warning") < page.index("<h2>The mechanism</h2>") < page.index(
+        "<h2>Under load</h2>")
+    for text in ("under the load</caption>", "Linear stiffness K", "deformed equilibrium",
+                 "linear, C w", "How far the linear result holds", "none up to 100 × the load"):
+        assert text in page, text
+
+
+def test_report_page_shows_the_puu3_loaded_case(puu):
+    from stiffkit.display import fmt_html
+    from stiffkit.puu import loaded as puu_loaded
+    from stiffkit.report import analysis
+    from stiffkit.report.build import build
+    from stiffkit.report.schema import loads
+    out, r = puu
+    lines = _messages(out)
+    assert len(lines) == 2 and lines[0].startswith(f"{W}load: the tangent stiffness under the load differs")
+    assert ", 1 warning (" in lines[1], lines
+    res = r["loaded"]
+    d = loads((out.parent.parent / "puu3.yaml").read_text())
+    assert res == analysis.jsonable(analysis.loaded_case(build(d), d))
+    model = build(d)
+    eq = puu_loaded.equilibrium(model, model.home(), [20.0, 0, 0, 0, 0, 0])
+    np.testing.assert_allclose(res["deformed"], eq.x, rtol=1e-10)
+    page = out.read_text()
+    assert page.index("1 plausibility warning") < page.index("<h2>The machine</h2>") < page.index(
+        "<h2>Under load</h2>")
+    assert page.index("<h2>Under load</h2>") < page.index("Displacement of P: linear and under load")
+    for text in ("Tangent stiffness K<sub>T</sub> under the load", "Linear stiffness K", "deformed equilibrium",
+                 "linear, C w",
+                 "How far the linear result holds", "pose of P", "f<sub>z</sub>", "θ<sub>y</sub> (rad)",
+                 "the leg length l", f"{fmt_html(res['limit_factor'], 4)} × the load (the first limit point"):
+        assert text in page, text
+    assert "beam elements per flexible link" not in page
+    assert "Traceback" not in page and "array(" not in page

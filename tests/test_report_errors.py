@@ -89,7 +89,7 @@ CASES = [
     ("confusable-key", edit(PUU, "  E: 203 GPa", "  \u0415: 203 GPa"),
      "parameters.\u0415: unknown key (contains U+0415 CYRILLIC CAPITAL LETTER IE) (did you mean 'E', typed with "
      "Latin letters?); allowed here: a, b, l, alpha, theta, K_alpha, mu_c, d_s, lead, E, G, A, I_p, stroke, cone, "
-     "ujoint"),
+     "ujoint, leg_diameter"),
     ("format-version", edit(FIG5, "stiffkit: 1", "stiffkit: 2"),
      "stiffkit: format version 2 is not known: this stiffkit reads format 1"),
     ("too-many-loads", FIG5 + "".join(f"  - {{name: case {i}, force: [1 N, 0 N]}}\n" for i in range(98)),
@@ -98,7 +98,7 @@ CASES = [
      "poses: 21 poses; at most 20 are accepted (the maps cover the workspace)"),
     ("puu-unknown-parameter", edit(PUU, "mu_c:", "mu:"),
      "parameters.mu: unknown key (did you mean 'mu_c'?); allowed here: a, b, l, alpha, theta, K_alpha, mu_c, "
-     "d_s, lead, E, G, A, I_p, stroke, cone, ujoint"),
+     "d_s, lead, E, G, A, I_p, stroke, cone, ujoint, leg_diameter"),
     ("puu-short-leg", edit(PUU, "l: 300 mm ", "l: 150 mm "),
      "parameters.l: must exceed |OA_i - PB_i| = 0.2 m so that the home pose d_i = 0 exists"),
     ("puu-unreachable-pose", edit(PUU, "[30 mm, 0 mm, -250 mm]", "[300 mm, 0 mm, -250 mm]"),
@@ -168,7 +168,7 @@ def test_failed_notebook_leaves_nothing(tmp_path, monkeypatch, capsys):
     def boom(nb, cwd, timeout=900, progress=None, km=None):
         raise execute.ReportError("the report notebook failed: RuntimeError: boom")
     monkeypatch.setattr(execute, "execute", boom)
-    monkeypatch.setattr(execute, "start_kernel", lambda cwd, kind="": None)
+    monkeypatch.setattr(execute, "start_kernel", lambda cwd, kind="", load=False: None)
     src = tmp_path / "m.yaml"
     src.write_text(FIG5)
     assert main(["report", str(src), "-o", str(tmp_path / "r.html")]) == 1

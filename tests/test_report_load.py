@@ -5,6 +5,8 @@ displacement more than 5 % from the linear one is a plausibility warning (termin
 beyond the first limit point is a report line and a warning, not a crash; a bad ``load`` block is one
 message naming the key path, exit status 2, nothing written.  One test runs a report (a kernel:
 run under ``flock /tmp/stiffkit-nb.lock``); the others stop before the kernel (``--check`` or bad input).
+The pages of the two loaded examples are checked in ``test_report.py``, on the runs its ``fig5`` and
+``puu`` fixtures share with the other page tests.
 """
 from __future__ import annotations
 
@@ -343,31 +345,6 @@ def test_puu3_loaded_case_at_a_pose_and_beyond_the_limit():
 
 
 # ----------------------------------------------------------------------------- the page (a kernel)
-def test_report_page_shows_the_loaded_case(tmp_path):
-    src = tmp_path / "fig5-loaded.yaml"
-    src.write_text(LOADED, encoding="utf-8")
-    out = tmp_path / "out" / "fig5-loaded.html"
-    out.parent.mkdir()
-    err = io.StringIO()
-    with contextlib.redirect_stderr(err):
-        assert main(["report", str(src), "-o", str(out)]) == 0
-    lines = err.getvalue().strip().splitlines()
-    assert len(lines) == 1 and ", 0 warnings (" in lines[0], lines
-    res = read_results(out.with_suffix(".ipynb"))
-    d = loads(LOADED)
-    mech = build(d)
-    w = [0.0, -10e3, 0.0]
-    np.testing.assert_allclose(res["loaded"]["deformed"], loaded.equilibrium(mech, w).displacement, rtol=1e-10)
-    np.testing.assert_allclose(res["loaded"]["tangent"], loaded.tangent_stiffness(mech, w), rtol=1e-10,
-                               atol=1e-10 * np.abs(res["loaded"]["tangent"]).max())
-    page = out.read_text()
-    assert page.index("No plausibility warning") < page.index("<h2>The mechanism</h2>") < page.index(
-        "<h2>Under load</h2>")
-    for text in ("under the load</caption>", "Linear stiffness K", "deformed equilibrium",
-                 "linear, C w", "How far the linear result holds", "none up to 100 × the load"):
-        assert text in page, text
-
-
 def test_report_page_of_a_load_beyond_the_limit(tmp_path):
     src = tmp_path / "arch.yaml"
     src.write_text(with_load(ARCH, "load: {wrench: [0 N, -1 kN, 0 N*m]}"), encoding="utf-8")
@@ -386,35 +363,3 @@ def test_report_page_of_a_load_beyond_the_limit(tmp_path):
     assert page.index("1 plausibility warning") < page.index("<h2>Under load</h2>") < page.index(
         f"<b>The load is beyond the first limit point at load factor {f:.4g}")
     assert "Traceback" not in page and "Error" not in page
-
-
-def test_report_page_shows_the_puu3_loaded_case(tmp_path):
-    src = tmp_path / "puu3-loaded.yaml"
-    src.write_text(PUU_LOADED, encoding="utf-8")
-    out = tmp_path / "out" / "puu3-loaded.html"
-    out.parent.mkdir()
-    err = io.StringIO()
-    with contextlib.redirect_stderr(err):
-        assert main(["report", str(src), "-o", str(out)]) == 0
-    lines = err.getvalue().strip().splitlines()
-    assert len(lines) == 2 and lines[0].startswith(f"{W}load: the tangent stiffness under the load differs")
-    assert ", 1 warning (" in lines[1], lines
-    res = read_results(out.with_suffix(".ipynb"))["loaded"]
-    d = loads(PUU_LOADED)
-    assert res == analysis.jsonable(analysis.loaded_case(build(d), d))
-    from stiffkit.display import fmt_html
-    from stiffkit.puu import loaded as puu_loaded
-    model = build(d)
-    eq = puu_loaded.equilibrium(model, model.home(), [20.0, 0, 0, 0, 0, 0])
-    np.testing.assert_allclose(res["deformed"], eq.x, rtol=1e-10)
-    page = out.read_text()
-    assert page.index("1 plausibility warning") < page.index("<h2>The machine</h2>") < page.index(
-        "<h2>Under load</h2>")
-    assert page.index("<h2>Under load</h2>") < page.index("Displacement of P: linear and under load")
-    for text in ("Tangent stiffness K<sub>T</sub> under the load", "Linear stiffness K", "deformed equilibrium",
-                 "linear, C w",
-                 "How far the linear result holds", "pose of P", "f<sub>z</sub>", "θ<sub>y</sub> (rad)",
-                 "the leg length l", f"{fmt_html(res['limit_factor'], 4)} × the load (the first limit point"):
-        assert text in page, text
-    assert "beam elements per flexible link" not in page
-    assert "Traceback" not in page and "array(" not in page
