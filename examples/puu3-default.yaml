@@ -23,6 +23,7 @@ parameters:
   stroke: 100 mm     # |d_i| <= stroke
   cone: 20 deg       # U-joint cone half angle
   ujoint: normal
+  leg_diameter: 16 mm  # round legs, for their bending stress (not in the paper: the bar of area A)
 
 poses:
   - home

@@ -14,7 +14,7 @@ import pytest
 
 from stiffkit.puu import PUU3
 from stiffkit.report import analysis, build, display as rd, schema, template
-from stiffkit.report.puu_loads import leg_loads, puu3_internal_loads
+from stiffkit.report.puu_loads import leg_loads, puu3_internal_loads, round_leg_section
 
 WRENCHES = [np.array(w, float) for w in ([0, 0, -100, 0, 0, 0], [100, 0, 0, 0, 0, 0], [0, 40, 0, 0, 0, 0],
                                          [0, 0, 0, 2.0, 0, 0], [10, -20, 30, 0.5, -1.5, 3.0])]
@@ -110,9 +110,15 @@ def test_no_equilibrium_no_leg_loads(machine):
     assert "No static equilibrium" in html
 
 
-def _desc(loads=True):
+def _example(leg_diameter=False):
+    """The puu3 example file, without its leg_diameter line unless asked for."""
     text = open(schema.__file__.replace("stiffkit/report/schema.py", "examples/puu3-default.yaml")).read()
-    d = schema.loads(text)
+    assert "  leg_diameter: 16 mm" in text
+    return text if leg_diameter else re.sub(r"\n  leg_diameter: [^\n]*", "", text)
+
+
+def _desc(loads=True):
+    d = schema.loads(_example())
     d["map"], d["workspace"] = None, None
     if not loads:
         d["loads"] = []
@@ -144,6 +150,76 @@ def test_template_names_the_model():
     nb = template.template("puu3")
     md = [c.source for c in nb.cells if c.cell_type == "markdown" and c.source.startswith("## Leg, actuator")]
     assert len(md) == 1
-    assert "Li & Xu's joint-space model" in md[0] and "τ = J⁻ᵀ w" in md[0] and "no bending" in md[0]
+    assert "Li & Xu's joint-space model" in md[0] and "τ = J⁻ᵀ w" in md[0]
+    assert "bending stress M_b (d/2) / I is computed only when" in md[0] and "`parameters.leg_diameter`" in md[0]
     code = [c.source for c in nb.cells if c.cell_type == "code" and "puu_internal_html" in c.source]
     assert code == ["rd.show(rd.puu_internal_html(res))"]
+
+
+# ----------------------------------------------------------------------------- the legs' bending stress
+def test_leg_diameter_is_read_in_si_and_absent_by_default():
+    d = _desc()
+    assert "leg_diameter" not in d["parameters"]
+    d = schema.loads(_example(leg_diameter=True))
+    assert d["parameters"]["leg_diameter"] == pytest.approx(0.016, rel=1e-15)
+    assert build.build(d).A == 2.01e-4                       # not a PUU3 parameter: the model is unchanged
+    assert ("parameters.leg_diameter", "length (m)") == schema.FORMAT[[r[0] for r in schema.FORMAT].index(
+        "parameters.leg_diameter")][:2]
+
+
+@pytest.mark.parametrize("given,message", [
+    ("leg_diameter: 15 mm", "parameters.leg_diameter: a round leg of outer diameter 15 mm has at most 0.0001767 m^2 "
+                            "of section, less than A = 0.000201 m^2"),
+    ("leg_diameter: -16 mm", "parameters.leg_diameter"),
+    ("leg_diameter: 16 kg", "parameters.leg_diameter"),
+])
+def test_bad_leg_diameter_names_the_key(given, message):
+    with pytest.raises(schema.DescriptionError) as info:
+        schema.loads(f"kind: puu3\nparameters: {{{given}}}\nmap: false\nworkspace: false\n")
+    assert str(info.value).startswith(message), str(info.value)
+
+
+def test_round_leg_section_solid_and_tube():
+    d = 0.016
+    solid = round_leg_section(d, np.pi * d ** 2 / 4)
+    assert solid["inner_diameter"] == 0.0 and solid["I"] == pytest.approx(np.pi * d ** 4 / 64, rel=1e-12)
+    tube = round_leg_section(0.02, np.pi * (0.02 ** 2 - 0.016 ** 2) / 4)
+    assert tube["inner_diameter"] == pytest.approx(0.016, rel=1e-12)
+    assert tube["I"] == pytest.approx(np.pi * (0.02 ** 4 - 0.016 ** 4) / 64, rel=1e-12)
+
+
+def test_bending_stress_of_the_legs(machine):
+    """sigma = M_b (d/2) / I; a solid bar: 32 M_b / (pi d^3).  Without a diameter: None."""
+    p = machine.home() + [0.03, 0.0, -0.026]
+    t = np.linalg.solve(machine.stiffness(p), [10, -20, 30, 0.5, -1.5, 3.0])
+    plain = leg_loads(machine, p, t)
+    d = float(np.sqrt(4 * machine.A / np.pi))                 # the bar of area A
+    r = leg_loads(machine, p, t, d)
+    assert plain["section"] is None and all(g["bending_stress"] is None for g in plain["legs"])
+    assert r["section"]["inner_diameter"] == pytest.approx(0.0, abs=1e-9)
+    for g, g0 in zip(r["legs"], plain["legs"]):
+        assert {k: v for k, v in g.items() if k != "bending_stress"} == \
+            {k: v for k, v in g0.items() if k != "bending_stress"}   # nothing else changes
+        assert g["bending_max"] > 0
+        assert g["bending_stress"] == pytest.approx(32 * g["bending_max"] / (np.pi * d ** 3), rel=1e-9)
+    # a tube of the same area, larger outside: stiffer in bending, lower stress
+    big = leg_loads(machine, p, t, 2 * d)
+    sec = big["section"]
+    assert sec["inner_diameter"] > 0
+    for g in big["legs"]:
+        assert g["bending_stress"] == pytest.approx(g["bending_max"] * d / sec["I"], rel=1e-12)
+
+
+def test_report_shows_the_bending_stress_of_the_legs():
+    d = _desc()
+    d["parameters"]["leg_diameter"] = 0.016
+    m = build.build(d)
+    res = analysis.puu3(m, d)
+    case, g = max(((c, g) for rp in res["poses"] for c in rp["internal"] for g in c["legs"]),
+                  key=lambda cg: cg[1]["bending_max"])
+    assert g["bending_max"] > 1e-3
+    assert g["bending_stress"] == pytest.approx(g["bending_max"] * 0.008 / case["section"]["I"], rel=1e-12)
+    html = rd.puu_internal_html(res)
+    assert "outer fibre of the round leg, d = 16 mm" in html and "no outer fibre" not in html
+    assert f"{rd.fmt(g['bending_stress'] / 1e6, 'MPa')}" in html
+    assert rd.fmt(0.016, "m") in rd.puu_parameters_html(d)

@@ -69,7 +69,8 @@ CASES = [
         "diagonal), over 1e+10: a direction with almost no stiffness, or a result sensitive to round-off"]),
     ("angle-bare", edit(PUU, ("theta: 0 deg ", "theta: 7 ")), [
         "parameters.theta: the bare number 7 is read as 7 rad (401.07 deg); for degrees write '7 deg'"]),
-    ("area-bare", edit(PUU, ("  A: 2.01e-4 m^2", "  A: 201")), [
+    # (without the example's leg diameter, which a 201 m^2 leg would not fit in: an error, not a warning)
+    ("area-bare", edit(PUU, ("  A: 2.01e-4 m^2", "  A: 201"), ("\n  leg_diameter:", "\n  # leg_diameter:")), [
         "parameters.A: the bare number 201 is read as 201 m^2; if you meant mm^2, write '201 mm^2'"]),
 ]
 

@@ -428,7 +428,8 @@ def puu3(model: Any, desc: dict, progress: Any = None) -> dict:
                       "eigen": eigen(K), "extremes": [float(w[0]), float(w[-1])],
                       "conditioning": conditioning(K, None if C is None else C[:3, :3]),
                       "eigenscrews": eigenscrew_rows(K), "deflections": defl,
-                      "internal": puu3_internal_loads(model, p, defl)})
+                      "internal": puu3_internal_loads(model, p, defl,
+                                                      desc["parameters"].get("leg_diameter"))})
     out = {"kind": "puu3", "home": model.home().tolist(), "poses": poses, "map": None, "workspace": None,
            "loaded": loaded_case(model, desc)}
     if desc["map"] is not None:

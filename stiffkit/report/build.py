@@ -86,6 +86,7 @@ def _puu3(desc: dict):
     prm = dict(desc["parameters"])
     prm["K_alpha"] = _stiffness(prm["K_alpha"])
     ujoint = prm.pop("ujoint")
+    prm.pop("leg_diameter", None)        # the legs' outer fibre, for the report's stresses only
     try:
         return PUU3(**prm, ujoint=ujoint)
     except InvalidParameterError as exc:

@@ -304,9 +304,13 @@ def puu_internal_html(res: dict) -> str:
             for g in case["legs"]:
                 n = g["leg"] + 1
                 M, T, Mb = _cells([g["couple"], g["torsion"], g["bending_max"]], ["N·m"] * 3, ms)
+                # the stress of a round-off bending moment is round-off as well
+                sb = "—" if g.get("bending_stress") is None else \
+                    (f'<span title="{g["bending_stress"]:.3e} Pa">≈ 0</span>' if Mb.startswith("<span")
+                     else fmt(g["bending_stress"] / 1e6, "MPa"))
                 rows.append([f"leg {n}", fmt(g["actuator_force"], "N"), fmt(g["actuator_deflection"], "m"),
                              fmt(g["axial"], "N"), fmt(g["axial_stress"] / 1e6, "MPa"), M, T, Mb,
-                             "—",
+                             sb,
                              # a round-off couple twists the leg by round-off
                              f'<span title="{g["twist"]:.3e} rad">≈ 0</span>' if M.startswith("<span")
                              else fmt(g["twist"], "rad")])
@@ -323,8 +327,8 @@ def puu_internal_html(res: dict) -> str:
             parts.append(_table(["leg", "actuator force τ<sub>a</sub>", "drive + leg deflection", "axial force N",
                                  "axial stress N/A", "couple M about r", "torsion T", "largest bending moment",
                                  "largest bending stress", "leg twist"], rows,
-                                "Legs (N &gt; 0: tension; moments constant along the leg; no bending stress: the "
-                                "model gives the leg section by A and I<sub>p</sub>, no outer fibre)"))
+                                "Legs (N &gt; 0: tension; moments constant along the leg; " + _leg_stress_note(case)
+                                + ")"))
             parts.append(_table(["", "f<sub>x</sub>", "f<sub>y</sub>", "f<sub>z</sub>", "m<sub>x</sub>",
                                  "m<sub>y</sub>", "m<sub>z</sub>"], ends,
                                 "Force and moment at each end of each leg (of the part towards the platform on "
@@ -334,6 +338,18 @@ def puu_internal_html(res: dict) -> str:
             parts.append(f"<p>The legs carry J<sup>T</sup>τ = ({', '.join(_cells(case['wrench'], ['N'] * 3 + ['N·m'] * 3, ms))}): "
                          f"the load case, to a relative {_sd.fmt_html(case['residual'], 2)} (round-off).</p>")
     return "".join(parts)
+
+
+def _leg_stress_note(case: dict) -> str:
+    """The caption's word on the bending stress of the legs (:func:`.puu_loads.round_leg_section`)."""
+    sec = case.get("section")
+    if sec is None:
+        return ("no bending stress: the model gives the leg section by A and I<sub>p</sub>, no outer fibre; "
+                "give <code>parameters.leg_diameter</code> for it")
+    tube = (f"a tube of inner diameter {fmt(sec['inner_diameter'] * 1e3, 'mm')}" if sec["inner_diameter"] > 0
+            else "a solid bar")
+    return (f"bending stress M<sub>b</sub> (d/2) / I at the outer fibre of the round leg, d = "
+            f"{fmt(sec['diameter'] * 1e3, 'mm')} ({tube} of area A), I = {fmt(sec['I'], 'm⁴')}")
 
 
 def _percent(x: float | None, sign: bool = True) -> str:

@@ -35,8 +35,14 @@ Per leg i (rows of J: ``(k_i, b_i x k_i) / (k_i . h_i)`` and ``(0, r_i)``):
 
 The stresses: axial ``N_i / A``.  The model gives the leg section by its area
 A and the torsion constant I_p only, not its outer fibre, so the bending stress
-is not computed (None); ``M_b,i`` and ``T_i`` are given for the leg's own
-section.
+is computed only when the outer diameter d of the round legs is given (the
+description key ``parameters.leg_diameter``; otherwise None): the leg is then
+a round tube of outer diameter d and area A (a solid bar when A is the area of
+the circle), inner diameter ``d_i = sqrt(d^2 - 4 A / pi)``, second moment
+``I = pi (d^4 - d_i^4) / 64``, and the largest bending stress is
+``M_b,i (d / 2) / I`` at the outer fibre, the same all along the leg (M_b,i is
+constant).  The moment itself is the model's honestly: the leg is a two-force
+member with end couples in Li & Xu's model, so statics alone give M_b,i.
 
 SI units: N, N·m, m, rad, Pa.
 """
@@ -46,10 +52,27 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["leg_loads", "puu3_internal_loads"]
+__all__ = ["leg_loads", "puu3_internal_loads", "round_leg_section"]
 
 
-def leg_loads(model: Any, pose: Any, twist: Any) -> dict:
+def round_leg_section(diameter: float, area: float) -> dict:
+    """The round leg of outer diameter ``diameter`` (m) and area ``area`` (m^2): a tube, or a solid bar.
+
+    Returns ``diameter``, ``inner_diameter`` (m; 0 for a solid bar, also when
+    ``area`` exceeds the circle's by round-off of the data) and ``I`` (m^4),
+    the second moment of area about a diameter, ``pi (d^4 - d_i^4) / 64``.
+
+    >>> s = round_leg_section(0.016, 2.01e-4)           # Li & Xu's legs: A of a 16 mm bar, to 3 digits
+    >>> round(s["inner_diameter"] * 1e3, 2), f"{s['I']:.4g}"
+    (0.28, '3.217e-09')
+    """
+    d = float(diameter)
+    inner2 = max(0.0, d * d - 4.0 * float(area) / np.pi)
+    di = float(np.sqrt(inner2))
+    return {"diameter": d, "inner_diameter": di, "I": float(np.pi * (d ** 4 - di ** 4) / 64.0)}
+
+
+def leg_loads(model: Any, pose: Any, twist: Any, diameter: float | None = None) -> dict:
     """Actuator, leg and U-joint loads of a :class:`stiffkit.puu.PUU3` at ``pose`` deflected by ``twist``.
 
     Parameters
@@ -59,6 +82,10 @@ def leg_loads(model: Any, pose: Any, twist: Any) -> dict:
         Platform centre P (m), a usable pose.
     twist : array_like, shape (6,)
         Deflection of the platform at P (translation m, rotation rad), ``C w``.
+    diameter : float, optional
+        Outer diameter of the round legs (m), a tube of area ``model.A``
+        (:func:`round_leg_section`): gives the bending stress.  None: no
+        bending stress (the model has no outer fibre).
 
     Returns
     -------
@@ -70,7 +97,8 @@ def leg_loads(model: Any, pose: Any, twist: Any) -> dict:
         ``force`` (3,) and ``moment`` (3,) at both ends, ``torsion`` T, ``bending_max`` M_b (N·m),
         ``ujoint_moments`` (4,) the moments about s_2, s_3 at the slider and s_3, s_2 at the platform
         (N·m, zero), ``rail_force`` (3,) (N), ``length`` (m), ``axial_stress`` N / A (Pa) and
-        ``bending_stress`` (None: the model has no outer fibre).
+        ``bending_stress`` M_b (d / 2) / I (Pa; None without ``diameter``); ``section``: the round leg
+        (:func:`round_leg_section`) or None.
 
     Examples
     --------
@@ -84,6 +112,8 @@ def leg_loads(model: Any, pose: Any, twist: Any) -> dict:
     [44.721, 44.721, 44.721]
     >>> round(r["legs"][0]["actuator_force"], 3)               # N (k . h) along the rail
     44.652
+    >>> r["legs"][0]["bending_stress"] is None                 # no outer fibre given
+    True
     """
     p = np.asarray(pose, float)
     t = np.asarray(twist, float)
@@ -96,6 +126,7 @@ def leg_loads(model: Any, pose: Any, twist: Any) -> dict:
     K = J.T @ (chi[:, None] * J)
     Kt = K @ t
     k, r, h, s2 = (np.asarray(g[x], float) for x in ("k", "r", "h", "s2"))
+    section = None if diameter is None else round_leg_section(diameter, float(model.A))
     legs = []
     for i in range(3):
         kh = float(k[i] @ h[i])
@@ -113,20 +144,24 @@ def leg_loads(model: Any, pose: Any, twist: Any) -> dict:
                      "bending_max": abs(M) * float(np.linalg.norm(np.cross(k[i], r[i]))),
                      "ujoint_moments": um, "rail_force": (N * (k[i] - kh * h[i])).tolist(),
                      "axial_stress": N / float(model.A), "bending_stress": None})
+        if section is not None:
+            legs[-1]["bending_stress"] = legs[-1]["bending_max"] * (section["diameter"] / 2) / section["I"]
     scale = max(abs(x["axial"]) for x in legs) * float(model.b)
     res = float(np.linalg.norm(w - Kt) / max(np.linalg.norm(Kt), 1e-300))
-    return {"wrench": w.tolist(), "residual": res, "moment_scale": scale, "legs": legs}
+    return {"wrench": w.tolist(), "residual": res, "moment_scale": scale, "legs": legs, "section": section}
 
 
-def puu3_internal_loads(model: Any, pose: Any, deflections: list[dict]) -> list[dict]:
+def puu3_internal_loads(model: Any, pose: Any, deflections: list[dict], diameter: float | None = None
+                        ) -> list[dict]:
     """Per load case at one pose: :func:`leg_loads` (``legs`` None without a deflection).
 
-    ``deflections`` as :func:`stiffkit.report.analysis.deflections` (``twist`` None: no equilibrium).
+    ``deflections`` as :func:`stiffkit.report.analysis.deflections` (``twist`` None: no equilibrium);
+    ``diameter``: the legs' outer diameter (m) for the bending stress, or None.
     """
     out = []
     for d in deflections:
         if d["twist"] is None:
             out.append({"name": d["name"], "legs": None})
             continue
-        out.append({"name": d["name"], **leg_loads(model, pose, d["twist"])})
+        out.append({"name": d["name"], **leg_loads(model, pose, d["twist"], diameter)})
     return out

@@ -460,7 +460,11 @@ PUU3_PARAMETERS: dict[str, tuple[str, Any, str]] = {
     "A": ("area", 2.01e-4, "positive"), "I_p": ("second_moment", 3.22e-9, "positive"),
     "stroke": ("length", 0.1, "positive"), "cone": ("angle", math.radians(20), "positive"),
     "ujoint": ("choice", "normal", ""),
+    # not a PUU3 parameter: the outer diameter of the round legs, for their bending stress (no default: none)
+    "leg_diameter": ("length", None, "positive"),
 }
+#: A may exceed the area of the circle of ``leg_diameter`` by this much (rounded data, e.g. 2.01e-4 m^2)
+LEG_AREA_TOLERANCE = 0.01
 WORKSPACE_DEFAULTS = {"edge": 0.1, "step": 0.002, "variant": "K"}
 MAP_DEFAULTS = {"z": "home", "half": 0.15, "n": 61}
 VARIANTS = ("K", "homogenized", "translational", "force")
@@ -478,7 +482,8 @@ def _puu3(doc: dict) -> dict:
     mapping("parameters", given, (), tuple(PUU3_PARAMETERS))
     for k, (q, default, cons) in PUU3_PARAMETERS.items():
         if k not in given:
-            prm[k] = default
+            if default is not None:          # leg_diameter: absent unless given
+                prm[k] = default
         elif q == "choice":
             prm[k] = choice(_join("parameters", k), given[k], ("normal", "tangential"))
         elif k == "K_alpha":
@@ -497,6 +502,12 @@ def _puu3(doc: dict) -> dict:
                                        f"{_num_text(g)} is read as radians ({math.degrees(g):.5g} deg); "
                                        f"for degrees write '{_num_text(g)} deg'")
             raise DescriptionError(_join("parameters", k), f"must be below {hi} deg (got {_show(g)})")
+    if "leg_diameter" in prm:
+        d = prm["leg_diameter"]
+        circle = math.pi * d ** 2 / 4
+        if prm["A"] > circle * (1 + LEG_AREA_TOLERANCE):
+            raise DescriptionError("parameters.leg_diameter", f"a round leg of outer diameter {d * 1e3:.4g} mm "
+                                   f"has at most {circle:.4g} m^2 of section, less than A = {prm['A']:.4g} m^2")
     out["parameters"] = prm
     poses = []
     if isinstance(doc.get("poses"), list) and len(doc["poses"]) > MAX_POSES:
@@ -721,6 +732,8 @@ FORMAT: list[tuple[str, str, str, str]] = [
     ("parameters.E, G", "pressure (Pa)", "2.03e11, 7.85e10", "leg moduli"),
     ("parameters.A, I_p", "m^2, m^4", "2.01e-4, 3.22e-9", "leg area and polar moment"),
     ("parameters.ujoint", "normal | tangential", "normal", "orientation of the first U-joint axis"),
+    ("parameters.leg_diameter", "length (m)", "none", "outer diameter of the round legs (a tube of area A, or a bar): "
+     "their largest bending stress; without it none is computed"),
     ("poses", "list of home | [x, y, z] (m)", "[home]", f"puu3: platform positions analysed (at most {MAX_POSES})"),
     ("workspace", "false | {edge, step (m), variant}", "{edge: 0.1, step: 0.002, variant: K}",
      "puu3: usable cube centred at home for the global indices"),

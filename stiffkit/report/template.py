@@ -74,7 +74,9 @@ about rᵢ (eq. (3)) that the two U joints pass through the leg.  Force and mome
 ends of a leg, so its torsion M (kᵢ·rᵢ) and bending moment |M| |kᵢ × rᵢ| are constant along it.  The
 passive U joints carry no moment about their axes (rᵢ is perpendicular to both); the rail guide carries
 the force across the rail.  The model gives the leg section by A and Iₚ only, not its outer fibre: the
-axial stress is N / A, and no bending stress is computed.  SI units; `stiffkit.report.puu_loads`."""
+axial stress is N / A, and the bending stress M_b (d/2) / I is computed only when the outer diameter d of
+the round legs is given (`parameters.leg_diameter`: a tube of area A, or a solid bar).  SI units;
+`stiffkit.report.puu_loads`."""
 
 _PUU_LOADED = """\
 ## Under load
