@@ -16,11 +16,7 @@ KERNEL_FILES = {
     "test_execute_notebooks.py",
     "test_nbval_record.py",
     "test_report.py",
-    "test_report_errors.py",
     "test_report_load.py",
-    "test_report_targets.py",
-    "test_report_warnings.py",
-    "test_report_widget.py",
     "test_wheel.py",
 }
 

@@ -8,7 +8,7 @@
 #   kernel lane  nbval (records the executed chapters) ─ book: execute the intro, stage ─ classroom test
 #                (JupyterLab) ─ unit tests that start kernels ─ wheel: a report of every example
 #   other lane   numba cache ─ unit (kernel-free) ─ wheel: build and install ─ [book staged] ─ book: HTML ─
-#                extras ─ browser check (no screenshots: `make browser-check` takes them)
+#                extras ─ [classroom test done] ─ browser check (no screenshots: `make browser-check` takes them)
 #
 # Each chapter is executed once for both the test and the book: nbval runs it (panels as precomputed
 # players, STIFFKIT_PANELS=player) and tools/nbval_record.py writes the executed copy the book is built from
@@ -25,6 +25,10 @@ mkdir -p "$LOGS"
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1
 MAKE_Q=(make --no-print-directory)
 t_start=$SECONDS
+# the machine's CPU time (all processes: the step CPU times miss what a step does not wait for, e.g. the
+# Chromium and JupyterLab processes of the browser steps): busy and idle seconds, from /proc/stat
+cpu_seconds() { awk -v hz="$(getconf CLK_TCK)" '/^cpu /{printf "%d %d\n", ($2+$3+$4+$7+$8+$9)/hz, ($5+$6)/hz}' /proc/stat; }
+read -r busy0 idle0 < <(cpu_seconds)
 
 # step NAME CMD...: run CMD with its output in the step's log; one summary line when it ends, with the wall
 # time and the CPU time of the step's processes (user + system, of every process it waited for: on two cores
@@ -59,6 +63,7 @@ kernel_lane() {
   step nbval flock "$LOCK" "${MAKE_Q[@]}" nbval NBVAL_PANELS=player NBVAL_RECORD=_build/executed/notebooks
   if step book-execute tools/build_book.sh --execute-rest; then mark staged 0; else mark staged 1; fi
   step classroom-test env LAB_SHOTS=top "${MAKE_Q[@]}" lab-check
+  mark classroom 0
   step unit-kernel flock "$LOCK" "${MAKE_Q[@]}" unit-kernel
   if wait_for wheel; then
     step wheel-reports "${WHEEL[@]}" -k report_of_every_example
@@ -75,7 +80,10 @@ other_lane() {
   rm -rf _build/wheel-venv
   step wheel-install "${WHEEL[@]}" -k "not report_of_every_example"
   mark wheel $?
-  if wait_for staged && step book-html tools/build_book.sh --html && step book-extras tools/lab/after_book.sh; then
+  # the browser check waits for the classroom test: JupyterLab, its kernel and Chromium are the step most
+  # slowed by a second heavy lane (165 s alone, 292 s beside the browser check); the HTML build is lighter
+  if wait_for staged && step book-html tools/build_book.sh --html && step book-extras tools/lab/after_book.sh &&
+     wait_for classroom; then
     step browser-check "${MAKE_Q[@]}" browser-check BROWSER_SHOTS=no
   else
     echo "book not built: browser check skipped" | tee -a "$LOGS/summary"
@@ -91,8 +99,10 @@ o=$!
 wait $k $o
 
 echo
-echo "make test: $(( (SECONDS - t_start) / 60 )) min $(( (SECONDS - t_start) % 60 )) s" \
-  "(cpu $(awk '{s += $1} END {print s + 0}' "$LOGS"/.*.cpu 2>/dev/null) s over all steps)"
+read -r busy1 idle1 < <(cpu_seconds)
+echo "make test: $(( (SECONDS - t_start) / 60 )) min $(( (SECONDS - t_start) % 60 )) s;" \
+  "machine CPU busy $((busy1 - busy0)) s, idle $((idle1 - idle0)) s (two cores);" \
+  "CPU of the steps' own processes $(awk '{s += $1} END {print s + 0}' "$LOGS"/.*.cpu 2>/dev/null) s" | tee -a "$LOGS/summary"
 if [[ -s "$LOGS/failed" ]]; then
   while read -r name; do
     [[ -f "$LOGS/$name.log" ]] || continue
