@@ -410,12 +410,15 @@ class Panel:
         self.fig = _new_figure(figsize, layout=layout)
         self._update = view(self.fig)
         self.numbers = None
+        self._state = None                          # the values of the last step (the figure shows them)
+        self._live_png = None                       # (values, PNG bytes) of the last live image
         defaults = {c.name: c.default for c in self.controls}
         for _ in range(2):                           # lay out the state a step leaves (cleared, redrawn axes)
             self.step(defaults)
             self.fig.canvas.draw()
         if self.fig.get_layout_engine() is not None:
             self.fig.set_layout_engine("none")      # layout once; no layout pass per step
+        self._state = None                           # a step with the layout fixed differs: redo it
         self._player = None
         self._widget = None
 
@@ -423,6 +426,7 @@ class Panel:
     def step(self, values: dict) -> None:
         """Update the figure's artists for ``values`` (no drawing)."""
         self.numbers = self._update(**values)
+        self._state = dict(values)
 
     def draw(self, values: dict) -> None:
         """One slider step: update and redraw on the Agg canvas (what the benchmark times)."""
@@ -456,10 +460,18 @@ class Panel:
         return {c.name: w.value for c, w in zip(self.controls, self._controls)}
 
     def update(self) -> None:
-        """Recompute and redraw for the current control values."""
+        """Recompute and redraw for the current control values.
+
+        When the figure already shows these values (after a step with the layout fixed: a step is a
+        function of the values alone), only the image is encoded.
+        """
         self.widget
-        self.step(self.kwargs)
-        self._image.value = encode_figure(self.fig, "png", dpi=LIVE_DPI)[1]
+        values = self.kwargs
+        if values != self._state:
+            self.step(values)
+        png = encode_figure(self.fig, "png", dpi=LIVE_DPI)[1]
+        self._live_png = (dict(values), png)
+        self._image.value = png
         self._numbers.value = self.numbers or ""
 
     # -- static --------------------------------------------------------------------
@@ -471,10 +483,9 @@ class Panel:
             self.step(grid.settings(f))
             images.append(encode_figure(self.fig, self.fmt))
             numbers.append(self.numbers or "")
-        if self._widget is not None:
-            self.step(self.kwargs)
-        else:
-            self.step({c.name: c.default for c in self.controls})
+        current = self.kwargs if self._widget is not None else {c.name: c.default for c in self.controls}
+        if current != self._state:                   # back to the values the reader sees
+            self.step(current)
         return grid, images, (numbers if any(numbers) else None)
 
     def player(self) -> str:
@@ -485,8 +496,14 @@ class Panel:
         return self._player
 
     def snapshot_html(self) -> str:
-        """One frame at the current values, for viewers that show neither widgets nor the player."""
-        mime, data = encode_figure(self.fig, self.fmt)
+        """One frame at the current values, for viewers that show neither widgets nor the player.
+
+        The live widget's image when it shows the current values (no second drawing), else a new one.
+        """
+        if self._live_png is not None and self._live_png[0] == self._state:
+            mime, data = "image/png", self._live_png[1]
+        else:
+            mime, data = encode_figure(self.fig, self.fmt)
         uri = f"data:{mime};base64,{base64.b64encode(data).decode('ascii')}"
         return ('<div class="stiffkit-player"><p style="font-size:0.85em;color:#555">Static image at the '
                 'current slider values; run the notebook in Jupyter for the live panel.</p>'
