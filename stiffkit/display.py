@@ -39,7 +39,7 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 
 __all__ = ["ROUND_OFF", "LABELS", "stiffness_units", "compliance_units", "setup_notebook", "fmt",
-           "fmt_html", "label_html", "Table", "table", "matrix", "compare", "latex_matrix",
+           "fmt_html", "label_html", "Table", "table", "matrix", "matrix6", "compare", "latex_matrix",
            "glue_number", "show_error"]
 
 #: an off-diagonal entry below ROUND_OFF * sqrt(abs(M_ii M_jj)) (a unit-free ratio) is shown as "≈ 0"
@@ -372,6 +372,42 @@ def matrix(M: Any, *, kind: str | None = None, rows: Sequence[str] | None = None
                     label_html(cap) if cap else "", True, "sk-matrix")
     t = _text_grid([""] + cols, [[rows[i]] + [cell_text(i, j) for j in range(n)] for i in range(m)])
     return Table(h, (cap + "\n" if cap else "") + t)
+
+
+def matrix6(M: Any, kind: str = "stiffness", caption: str = "", digits: int = 4,
+            scale: float | None = None) -> Table:
+    """A 6x6 spatial stiffness or compliance with the units in the row and column headers.
+
+    The table of the spatial chapters (5-8): rows and columns labelled with the loads and the
+    displacements of the conventions page and their units, cells with numbers only, and the caption
+    ending "entry unit = row unit / column unit".
+
+    Parameters
+    ----------
+    M : array_like, shape (6, 6)
+        Stiffness (wrench (N, N·m) per twist (m, rad)) or compliance (the inverse).
+    kind : {"stiffness", "compliance"}
+        Which of the two: a stiffness has the loads as rows, a compliance the displacements.
+    caption : str
+        Shown above the table (the unit rule is appended).
+    digits : int
+        Significant digits.
+    scale : float, optional
+        Show ``M / scale`` (see :func:`matrix`).
+
+    Returns
+    -------
+    Table
+
+    >>> t = matrix6(np.diag([1e6] * 3 + [1e3] * 3), caption="K")
+    >>> "f_x (N)" in t.text and "θ_z (rad)" in t.text and "entry unit = row unit / column unit" in t.text
+    True
+    """
+    loads, lu, disp, du = LABELS[6]
+    heads = ([f"{a} ({b})" for a, b in zip(loads, lu)], [f"{a} ({b})" for a, b in zip(disp, du)])
+    rows, cols = heads if kind == "stiffness" else heads[::-1]
+    return matrix(M, kind=kind, rows=rows, cols=cols, units=[[""] * 6] * 6, digits=digits, scale=scale,
+                  caption=caption + "; entry unit = row unit / column unit")
 
 
 def compare(computed: Any, printed: Any, *, labels: Sequence[str] | None = None, unit: str | Sequence[str] = "",

@@ -72,3 +72,21 @@ def test_latex_matrix_numeric_and_symbolic():
 def test_show_error_one_line():
     e = InvalidParameterError("k11", -2.0, "must be >= 0")
     assert display.show_error(e) == "InvalidParameterError: k11 = -2.0: must be >= 0"
+
+
+def test_matrix6_headers_carry_units():
+    K = np.diag([2.0e7, 3.0e7, 4.0e7, 1.0e4, 2.0e4, 3.0e4])
+    K[0, 4] = K[4, 0] = 5.0e5
+    t = display.matrix6(K, scale=1e7, digits=5, caption="K at home")
+    lines = t.text.splitlines()
+    assert lines[1].split() == ["x", "(m)", "y", "(m)", "z", "(m)", "θ_x", "(rad)", "θ_y", "(rad)", "θ_z", "(rad)"]
+    assert [line.split()[0] for line in lines[2:]] == ["f_x", "f_y", "f_z", "m_x", "m_y", "m_z"]
+    assert t.text.startswith("K at home; entry unit = row unit / column unit (entries ×10⁷)")
+    assert "N/m" not in t.html                       # the cells are numbers only
+    c = display.matrix6(np.linalg.inv(K), kind="compliance", caption="C")
+    rows = [line.split()[0] for line in c.text.splitlines()[2:]]
+    assert rows == ["x", "y", "z", "θ_x", "θ_y", "θ_z"]
+    with pytest.raises(InvalidParameterError, match="kind"):
+        display.matrix6(K, kind="mass")
+    with pytest.raises(ShapeError):
+        display.matrix6(np.eye(3))
