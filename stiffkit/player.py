@@ -413,9 +413,13 @@ class Panel:
         self._state = None                          # the values of the last step (the figure shows them)
         self._live_png = None                       # (values, PNG bytes) of the last live image
         defaults = {c.name: c.default for c in self.controls}
-        for _ in range(2):                           # lay out the state a step leaves (cleared, redrawn axes)
+        engine = self.fig.get_layout_engine()
+        for k in range(2):                           # lay out the state a step leaves (cleared, redrawn axes)
             self.step(defaults)
-            self.fig.canvas.draw()
+            if k == 0 and engine is not None:
+                engine.execute(self.fig)            # the first layout pass needs no rendering
+            else:
+                self.fig.canvas.draw()
         if self.fig.get_layout_engine() is not None:
             self.fig.set_layout_engine("none")      # layout once; no layout pass per step
         self._state = None                           # a step with the layout fixed differs: redo it
