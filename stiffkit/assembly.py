@@ -281,6 +281,21 @@ def _singular_message(S: sp.Matrix, rank: int, null: np.ndarray, point: dict | N
             "(for a stiffness: the free motions)")
 
 
+def _once(f):
+    """``f`` computed once per distinct expression: the equal entries of a symmetric matrix cost one.
+
+    Exact: an entry equal (structurally, ``==``) to an earlier one is given that entry's result.
+    """
+    done: dict = {}
+
+    def g(e):
+        if e not in done:
+            done[e] = f(e)
+        return done[e]
+
+    return g
+
+
 def invert(M: Matrix, name: str = "matrix") -> Matrix:
     """Inverse of a square compliance or stiffness matrix, numeric or symbolic.
 
@@ -317,8 +332,14 @@ def invert(M: Matrix, name: str = "matrix") -> Matrix:
             raise SingularStiffnessError(name, S, _singular_message(S, rank, null, point) if rank < n
                                          else "is singular (its determinant is identically 0)")
         if n <= 3:
-            adj = S.adjugate()
-            return adj.applyfunc(lambda e: sp.cancel(sp.together(e) / det))
+            entry = _once(lambda e: sp.cancel(sp.together(e) / det))
+            if S == S.T:  # a symmetric matrix has a symmetric inverse: the upper triangle, mirrored
+                out = sp.zeros(n, n)
+                for i in range(n):
+                    for j in range(i, n):
+                        out[i, j] = out[j, i] = entry(S.cofactor(j, i))
+                return out
+            return S.adjugate().applyfunc(entry)
         return cancel_entries(S.inv(method="LU"))
     A = np.asarray(M, dtype=float)
     if A.shape[0] == 0:
@@ -621,5 +642,5 @@ def passive_limit_substitute(stiffness: sp.MatrixBase, passive_symbols: Sequence
                 return sp.cancel(sp.limit(e, s, 0, "+"))
             return sp.cancel(num.subs(s, 0) / d0)
 
-        K = K.applyfunc(sub)
+        K = K.applyfunc(_once(sub))
     return K
