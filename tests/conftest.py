@@ -12,11 +12,18 @@ import os
 
 import pytest
 
+# (the report-input tests are here too: `stiffkit report` starts its kernel right after the schema check, so a
+# file that fails a later check -- coincident points, an unreachable pose -- has started one; whether it got
+# that far before the failure is a race, so these files run under the lock like every report)
 KERNEL_FILES = {
     "test_execute_notebooks.py",
     "test_nbval_record.py",
     "test_report.py",
+    "test_report_errors.py",
     "test_report_load.py",
+    "test_report_targets.py",
+    "test_report_warnings.py",
+    "test_report_widget.py",
     "test_wheel.py",
 }
 
