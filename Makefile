@@ -86,8 +86,9 @@ nbval: venv
 # every page of the built book in headless Chromium, with a full-page screenshot of each in
 # _build/screenshots/ (to look at); make test runs it with BROWSER_SHOTS=no (the same rules, no screenshots)
 BROWSER_SHOTS ?= yes
+BROWSER_ARGS ?=
 browser-check: browser-deps
-	node tools/browser/check.mjs _build/html _build/screenshots $(if $(filter no,$(BROWSER_SHOTS)),--no-screenshots)
+	node tools/browser/check.mjs _build/html _build/screenshots $(if $(filter no,$(BROWSER_SHOTS)),--no-screenshots) $(BROWSER_ARGS)
 
 # the classroom in a real browser: JupyterLab from the venv, every chapter Run All, sliders, no raw MyST
 # (under the notebook lock, as tools/build_book.sh; STIFFKIT_NB_LOCK=none when the caller holds it)

@@ -8,7 +8,8 @@
 #   kernel lane  nbval (records the executed chapters) ─ book: execute the intro, stage ─ classroom test
 #                (JupyterLab) ─ unit tests that start kernels ─ wheel: a report of every example
 #   other lane   numba cache ─ unit (kernel-free) ─ wheel: build and install ─ [book staged] ─ book: HTML ─
-#                extras ─ [classroom test done] ─ browser check (no screenshots: `make browser-check` takes them)
+#                extras ─ browser check of the source listings ─ [classroom test done] ─ browser check of the
+#                other pages (no screenshots: `make browser-check` takes them)
 #
 # Each chapter is executed once for both the test and the book: nbval runs it (panels as precomputed
 # players, STIFFKIT_PANELS=player) and tools/nbval_record.py writes the executed copy the book is built from
@@ -80,11 +81,13 @@ other_lane() {
   rm -rf _build/wheel-venv
   step wheel-install "${WHEEL[@]}" -k "not report_of_every_example"
   mark wheel $?
-  # the browser check waits for the classroom test: JupyterLab, its kernel and Chromium are the step most
-  # slowed by a second heavy lane (165 s alone, 292 s beside the browser check); the HTML build is lighter
-  if wait_for staged && step book-html tools/build_book.sh --html && step book-extras tools/lab/after_book.sh &&
-     wait_for classroom; then
-    step browser-check "${MAKE_Q[@]}" browser-check BROWSER_SHOTS=no
+  # the browser check of the book's pages waits for the classroom test: JupyterLab, its kernel and Chromium
+  # are the step most slowed by a second heavy lane (165 s alone, 292 s beside the whole browser check);
+  # beside it run the HTML build and the check of the source listings (_modules/), one page at a time
+  if wait_for staged && step book-html tools/build_book.sh --html && step book-extras tools/lab/after_book.sh; then
+    step browser-listings "${MAKE_Q[@]}" browser-check BROWSER_SHOTS=no BROWSER_ARGS="--only ^_modules/ --jobs 1"
+    wait_for classroom
+    step browser-check "${MAKE_Q[@]}" browser-check BROWSER_SHOTS=no BROWSER_ARGS="--skip ^_modules/"
   else
     echo "book not built: browser check skipped" | tee -a "$LOGS/summary"
     echo "browser-check (not run)" >>"$LOGS/failed"

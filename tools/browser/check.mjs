@@ -19,6 +19,7 @@
 //   --chapters PREFIX pages whose path starts with PREFIX are chapters (default "notebooks/"; several
 //                     prefixes separated by commas)
 //   --only REGEX      check only the pages whose path matches REGEX (e.g. "notebooks/04")
+//   --skip REGEX      leave out the pages whose path matches REGEX (make test: "^_modules/", checked apart)
 //   --jobs N          pages open at once (default 2: this machine has two cores)
 // batch mode (tests/test_browser_check.py: the good and the bad fixture sites in one browser session):
 //   node check.mjs <dir holding the sites> --no-screenshots --chapters good/notebooks/,bad/notebooks/ --json FILE
@@ -44,6 +45,7 @@ const chapterPrefixes = option("--chapters", "notebooks/").split(",").filter(Boo
 const noShots = argv.includes("--no-screenshots");
 if (noShots) argv.splice(argv.indexOf("--no-screenshots"), 1);
 const only = option("--only", null);
+const skip = option("--skip", null);
 const jobs = Math.max(1, Number(option("--jobs", "2")));
 const root = path.resolve(argv[0] ?? "_build/html");
 const shots = path.resolve(argv[1] ?? "_build/screenshots");
@@ -236,7 +238,7 @@ try {
       "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
       "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1"],
   });
-  const list = pages(root).filter((p) => !only || new RegExp(only).test(p));
+  const list = pages(root).filter((p) => (!only || new RegExp(only).test(p)) && (!skip || !new RegExp(skip).test(p)));
   const byRule = {};
   // check `jobs` pages at a time, print in page order
   const pending = list.map(() => null);
