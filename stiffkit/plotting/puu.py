@@ -59,7 +59,8 @@ def draw_machine(model: Any, p: Any | None = None, ax: Any = None, title: str | 
         r1 = (A[i] + model.stroke * model.h[i]) * mm
         ax.plot(*zip(r0, r1), color="0.45", lw=4, alpha=0.5, solid_capstyle="butt")
         C, B = L["C"][i] * mm, L["B"][i] * mm
-        ax.plot(*zip(C, B), color=c, lw=2.5, label=f"leg {i + 1} ($d_{i + 1}$ = {d[i] * mm:.1f} mm)")
+        # (rounded, + 0.0: a stroke that rounds to zero reads "0.0 mm", never "-0.0 mm")
+        ax.plot(*zip(C, B), color=c, lw=2.5, label=f"leg {i + 1} ($d_{i + 1}$ = {round(d[i] * mm, 1) + 0.0:.1f} mm)")
         ax.scatter(*C, color=c, s=30, depthshade=False)
         ax.scatter(*B, color=c, s=18, depthshade=False)
         ax.text(*(A[i] * mm * 1.08), f"$A_{i + 1}$", fontsize=8)
