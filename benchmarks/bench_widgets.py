@@ -34,8 +34,15 @@ from stiffkit.player import LIVE_DPI, encode_figure, frame_grid  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def _front_panel():
+    """Chapter 9's panel on the cached Pareto front (as the chapter builds it, without the marked points)."""
+    from stiffkit.design.cache import load_chapter9
+    from stiffkit.widgets.design import front_panel
+    return front_panel(load_chapter9()["front"])
+
+
 def panels():
-    from stiffkit.widgets import fea, planar, puu, redundancy, report, screws, spatial, springs
+    from stiffkit.widgets import fea, loaded, planar, puu, redundancy, report, screws, spatial, springs
     return [
         ("01", "springs.two_arm_panel", springs.two_arm_panel, None),
         ("02", "planar.fig5_panel", planar.fig5_panel, None),
@@ -46,6 +53,8 @@ def panels():
         ("07", "spatial.models_panel", spatial.models_panel, None),
         ("08", "report.section_panel",
          lambda: report.section_panel(str(ROOT / "examples" / "fig5-nagai-liu.yaml")), None),
+        ("09", "design.front_panel", _front_panel, None),
+        ("10", "loaded.load_panel", loaded.load_panel, None),
     ]
 
 
