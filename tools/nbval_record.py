@@ -24,7 +24,6 @@ book never shows a stale output (tests/test_nbval_record.py)).
 from __future__ import annotations
 
 import copy
-import json
 from pathlib import Path
 
 import pytest
@@ -103,7 +102,7 @@ def _write(entry: dict, out_dir: Path) -> Path | None:
         cell.execution_count = count
         cell.outputs = []
         for out in entry["done"][id(original)]:
-            out = nbformat.from_dict(json.loads(json.dumps(out)))
+            out = nbformat.from_dict(out)  # (copied when recorded)
             if out.get("output_type") == "execute_result":
                 out["execution_count"] = count
             cell.outputs.append(out)
