@@ -186,13 +186,13 @@ let current = null;
 async function openLab(browser) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
-  await page.route("**/*", (route) => {
-    const url = new URL(route.request().url());
+  // requests to other hosts: Chromium resolves no host but the server (--host-resolver-rules at launch), so
+  // such a request fails at once; it is reported here (no request interception: it slows every request)
+  page.on("request", (req) => {
+    const url = new URL(req.url());
     if (url.origin !== origin && !["data:", "blob:"].includes(url.protocol)) {
       (current?.problems ?? startupProblems).push(`request to another host: ${url.href}`);
-      return route.abort();
     }
-    return route.continue();
   });
   page.on("console", (msg) => {
     if (msg.type() !== "error") return;
@@ -359,7 +359,8 @@ try {
   const browser = await chromium.launch({
     executablePath: chromiumPath,
     args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-      "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"],
+      "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
+      "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1"],
   });
   const { page } = await openLab(browser);
   for (const p of startupProblems) { console.log(`FAIL JupyterLab start: ${p}`); failures++; }
