@@ -9,7 +9,8 @@
 #                (JupyterLab) ─ unit tests that start kernels ─ wheel: a report of every example
 #   other lane   numba cache ─ unit (kernel-free) ─ wheel: build and install ─ [book staged] ─ book: HTML ─
 #                extras ─ browser check of the source listings ─ [classroom test done] ─ browser check of the
-#                other pages (no screenshots: `make browser-check` takes them)
+#                other pages (no screenshots: `make browser-check` takes them); at nice 10: the kernel lane
+#                is the critical path, this one has slack
 #
 # Each chapter is executed once for both the test and the book: nbval runs it (panels as precomputed
 # players, STIFFKIT_PANELS=player) and tools/nbval_record.py writes the executed copy the book is built from
@@ -75,6 +76,9 @@ kernel_lane() {
 }
 
 other_lane() {
+  # the kernel lane is the critical path (nbval, then the classroom test): this lane, which has slack, runs
+  # at a lower CPU priority (nice 10), so that where both lanes want a core the kernel lane gets it first
+  renice -n 10 -p "$BASHPID" >/dev/null
   step numba-warm "${MAKE_Q[@]}" warm
   step unit "${MAKE_Q[@]}" unit-pure
   # the wheel check in two steps: build and install it now (no kernel), its reports later (under the lock)
