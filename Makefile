@@ -8,6 +8,11 @@ ASSETS := web-assets/.versions
 NODE_CHECK := tools/browser/node_modules/playwright-core/package.json
 NBVAL  := --nbval-lax --nbval-current-env --nbval-sanitize-with .nbval-sanitize.cfg --nbval-cell-timeout=300
 
+# Python may write its bytecode caches (__pycache__/, ignored by git): some machines set PYTHONDONTWRITEBYTECODE=1,
+# and uv installs without .pyc files, so every process then compiles sympy, matplotlib, scipy, ... from source
+# again (measured: `import sympy` 2.8 s instead of 0.5 s, pyplot 1.7 s instead of 0.65 s; every kernel pays it)
+unexport PYTHONDONTWRITEBYTECODE
+
 .PHONY: venv warm assets browser-deps book test unit unit-pure unit-kernel nbval browser-check benchmarks clean kernel lab lab-check install-check wheel-check
 
 venv: $(STAMP)
