@@ -368,11 +368,20 @@ def _kkt_solve(H, G, rhs):
     return x * (D if rhs.ndim == 1 else D[:, None])
 
 
+#: Newton's method gives up when the smallest step of the last ``_STALL`` iterations is not below half the
+#: smallest step before them: near a solution the steps shrink quadratically, and beyond a fold (no
+#: equilibrium) they only wander (up to 40 iterations each, measured on chapter 10's Fig. 5)
+_STALL = 8
+
+
 def _newton(model, w, off, u, lam, free=None, max_iter=40):
     """Newton iterations from (u, lam); returns (u, lam, iterations) or None when it does not converge.
 
     ``free`` (k, 3): plate directions in which the unloaded mechanism is free (a plate turning on passive
     joints); the load has no component along them, and they are held at zero so the solution is unique.
+    Converged means a step below 1e-13 (relative) with the residual at round-off; not converging means a
+    step of more than half the mechanism's size (or a half turn), a non-finite state, no progress over
+    ``_STALL`` iterations (see there), or ``max_iter`` iterations.
     """
     n = model.ndof
     nf = 0 if free is None else free.shape[0]
@@ -381,6 +390,7 @@ def _newton(model, w, off, u, lam, free=None, max_iter=40):
         Fx[:, :3] = free
     mu = np.zeros(nf)
     fscale = max(float(np.max(model.EA)) if len(model.EA) else 0.0, 1.0) * 1e-12 + np.abs(w).max() * 1e-10
+    steps = []
     for it in range(1, max_iter + 1):
         res, g, H, G, _ = _system(model, u, lam, w, off)
         res = res + Fx.T @ mu
@@ -397,6 +407,9 @@ def _newton(model, w, off, u, lam, free=None, max_iter=40):
             return None
         if dmax < 1e-13 and np.abs(res).max() < max(fscale, 1e-9 * (np.abs(lam).max(initial=0.0) + 1.0)):
             return u, lam, it
+        steps.append(dmax)
+        if len(steps) > _STALL and min(steps[-_STALL:]) > 0.5 * min(steps[:-_STALL]):
+            return None
     return None
 
 
@@ -537,7 +550,16 @@ def _solve_path(model, w, off, steps=1):
     dk0 = _plate_scale(K0, V)
     K_prev = K0
     history = [(0.0, 1.0)]                            # (load factor, smallest plate eigenvalue / unloaded)
+    shrink = 1.0                                      # of an approach step, after a failed one
     while t < 1.0 - 1e-15:
+        est = _fold_estimate(history, below=0.3)
+        if est is not None and t < est < t + 2 * dt:
+            # a fold in sight (lambda^2 extrapolated, see _fold_factor): approach it halving the distance
+            # (steps short of it, where the equilibrium exists), then, within 5e-5 of it, step across to
+            # confirm it (Newton fails there: no equilibrium beyond); a failed or rejected approach step
+            # is retried 4 times shorter, as any step
+            gap = est - t
+            dt = shrink * (0.5 * gap if gap > 5e-5 else min(2 * gap + 1e-6, 9e-5))
         t1 = min(1.0, t + dt)
         out = _newton(model, t1 * w, t1 * off, u, lam, free)
         if out is None:
@@ -551,11 +573,14 @@ def _solve_path(model, w, off, steps=1):
                                        f"Newton's method did not converge beyond load factor {t:.4g} "
                                        "(try a smaller load; near a limit point the equilibrium may not exist)")
             dt /= 4
+            shrink /= 4
             continue
         u1, lam1, k = out
         if dt > 1e-4 and not np.any(off) and _off_the_path(model, K_prev, V, (t1 - t) * w, u1[:3] - u[:3]):
             dt /= 4                                   # too long a step: it may have jumped a fold
+            shrink /= 4
             continue
+        shrink = 1.0
         its += k
         _, _, H, G, _ = _system(model, u1, lam1, t1 * w, t1 * off)
         K, ok = _condensed(model, H, G)
@@ -624,13 +649,21 @@ def _fold_factor(history, t, bracket):
     is extrapolated from the last two converged states (``lambda^2`` linear in ``t``) and kept in
     ``[t, t + bracket]``.
     """
+    est = _fold_estimate(history)
+    if est is None or history[-1][0] != t:
+        return None
+    return float(min(max(est, t), t + bracket))
+
+
+def _fold_estimate(history, below=0.1):
+    """The extrapolated load factor of a fold ahead (see :func:`_fold_factor`), or None if none is in sight
+    (the smallest plate eigenvalue not yet ``below`` its unloaded value, or not falling)."""
     if len(history) < 2:
         return None
     (ta, la), (tb, lb) = history[-2], history[-1]
-    if not (0.0 <= lb < 0.1 and lb < la and tb == t):
+    if not (0.0 <= lb < below and lb < la):
         return None
-    est = tb + lb**2 * (tb - ta) / (la**2 - lb**2)
-    return float(min(max(est, t), t + bracket))
+    return tb + lb**2 * (tb - ta) / (la**2 - lb**2)
 
 
 @_one_blas_thread

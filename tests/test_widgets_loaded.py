@@ -61,9 +61,26 @@ def test_free_plate_rotation_is_shown_as_exact_zeros():
 def test_past_the_limit_load_says_so():
     s = wl.load_state(2.0, -90.0, case="II")              # the slender links fold near 1.5 kN
     assert s["KT"] is None and s["error"].startswith("LimitLoadError:") and "fold" in s["error"]
-    html = wl._draw(wl._axes(matplotlib.pyplot.figure()), force=2.0, case="II")
+    html = wl._view(matplotlib.pyplot.figure())(force=2.0, case="II")
     assert "LimitLoadError" in html
     matplotlib.pyplot.close("all")
+
+
+def test_a_force_past_a_known_limit_is_reported_as_the_solver_reports_it():
+    """Past a limit load already found on the same ray the panel answers without a new solve: the same
+    error, its load factor rescaled to the new force (the limit load itself is the same)."""
+    wl._LIMITS.clear()
+    first = wl.load_state(2.0, -90.0, case="III")             # solved: a fold
+    f2 = float(re.search(r"load factor ([0-9.]+)", first["error"]).group(1))
+    again = wl.load_state(4.0, -90.0, case="III")             # past the same limit: from the cache
+    f4 = float(re.search(r"load factor ([0-9.]+)", again["error"]).group(1))
+    assert again["KT"] is None and again["error"].startswith("LimitLoadError:") and "fold" in again["error"]
+    assert abs(4.0 * f4 - 2.0 * f2) < 1e-3 * 2.0 * f2
+    with pytest.raises(loaded.LimitLoadError) as exc:         # what a direct solve says at 4 kN
+        loaded.equilibrium(wl.load_model("III"), wl.load_wrench(4.0, -90.0))
+    assert abs(exc.value.factor - f4) < 2e-3 * f4
+    below = wl.load_state(0.5 * 2.0 * f2, -90.0, case="III")  # below the limit: solved, an equilibrium
+    assert below["error"] is None and below["KT"] is not None
 
 
 def test_player_is_offline_and_has_every_slider(panel):

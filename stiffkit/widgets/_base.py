@@ -1,10 +1,15 @@
-"""What every panel of :mod:`stiffkit.widgets` shares: a figure drawn by clearing and refilling its axes.
+"""What every panel of :mod:`stiffkit.widgets` shares.
 
-A panel's drawing is a pair ``make_axes(fig) -> axes`` (run once) and
-``draw(axes, **values) -> str | None`` (run per step, on axes that were
-cleared).  :func:`axes_view` turns the pair into a :class:`stiffkit.player.Panel`
-view; :func:`static_figure` draws it once in a pyplot figure (the ``*_figure``
-functions of the chapters).
+Two ways to draw a panel:
+
+* in place (the fast one): a view ``view(fig) -> update`` builds its axes and
+  artists once and ``update(**values) -> str | None`` changes their data and
+  texts per step (``set_data``, ``set_text``, ...); :func:`view_figure` draws it
+  once in a pyplot figure;
+* cleared and refilled: a pair ``make_axes(fig) -> axes`` (run once) and
+  ``draw(axes, **values) -> str | None`` (run per step, on axes that were
+  cleared); :func:`axes_view` turns the pair into a view, :func:`static_figure`
+  draws it once in a pyplot figure (the ``*_figure`` functions of the chapters).
 """
 from __future__ import annotations
 
@@ -12,7 +17,7 @@ from typing import Callable
 
 import matplotlib.pyplot as plt
 
-__all__ = ["axes_view", "static_figure", "numbers_html", "legend_beside"]
+__all__ = ["axes_view", "static_figure", "view_figure", "numbers_html", "legend_beside"]
 
 
 def axes_view(make_axes: Callable, draw: Callable) -> Callable:
@@ -32,6 +37,13 @@ def static_figure(make_axes: Callable, draw: Callable, figsize, values: dict, la
     """The panel's figure at ``values`` in a new pyplot figure (shown by ``plt.show()``)."""
     fig = plt.figure(figsize=figsize, layout=layout)
     draw(make_axes(fig), **values)
+    return fig
+
+
+def view_figure(view: Callable, figsize, values: dict, layout="constrained"):
+    """The figure of an in-place view at ``values`` in a new pyplot figure (shown by ``plt.show()``)."""
+    fig = plt.figure(figsize=figsize, layout=layout)
+    view(fig)(**values)
     return fig
 
 
