@@ -27,6 +27,7 @@ import json
 import os
 import subprocess
 import sys
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -83,7 +84,58 @@ def kernel_manager_class():
         def _kernel_spec_manager_default(self):
             return _ThisInterpreter()
 
+        @default("client_factory")
+        def _client_factory_default(self):
+            return _ready_client_class()
+
+        async def _async_wait(self, pollinterval: float = 0.1) -> None:
+            # jupyter_client polls the killed kernel every 0.1 s (a tenth of a second of every report, on
+            # average half of it): every 5 ms here, the same loop
+            await super()._async_wait(pollinterval=min(pollinterval, 0.005))
+
     return ThisInterpreterKernelManager
+
+
+def _ready_client_class():
+    """jupyter_client's blocking client whose ``wait_for_ready`` returns as soon as the kernel has answered.
+
+    jupyter_client's own ``wait_for_ready`` waits for ``kernel_info_reply``
+    on the shell channel and one message on IOPub (the channel is
+    connected), then reads IOPub until it has been quiet for 0.2 s: a fixed
+    0.2 s of every report.  nbclient reads only the IOPub messages whose
+    parent is the cell it executes, so the leftover status messages of the
+    ``kernel_info`` requests need no flushing: this one skips that last wait
+    and is otherwise the same loop.
+    """
+    from queue import Empty
+    import time as _time
+
+    from jupyter_client.blocking.client import BlockingKernelClient
+
+    class _ReadyClient(BlockingKernelClient):
+        def wait_for_ready(self, timeout=None):
+            deadline = _time.monotonic() + (float("inf") if timeout is None else timeout)
+            while True:
+                self.kernel_info()
+                try:
+                    msg = self.shell_channel.get_msg(timeout=1)
+                except Empty:
+                    pass
+                else:
+                    if msg["msg_type"] == "kernel_info_reply":
+                        try:        # IOPub connected: it carries the status messages of the request
+                            self.iopub_channel.get_msg(timeout=0.2)
+                        except Empty:
+                            pass
+                        else:
+                            self._handle_kernel_info_reply(msg)
+                            return
+                if not self.is_alive():
+                    raise RuntimeError("Kernel died before replying to kernel_info")
+                if _time.monotonic() > deadline:
+                    raise RuntimeError(f"Kernel didn't respond in {timeout:.0f} seconds")
+
+    return _ReadyClient
 
 
 def _client(nb: Any, cwd: str, timeout: int, bar_factory: Any, km: Any = None):
@@ -165,6 +217,23 @@ def _shutdown(km: Any) -> None:
         pass
 
 
+#: ``_DEFERRED.threads``, set by :func:`run` in its own thread while it runs: the kernel's shutdown (about
+#: 0.1 s: interrupt, kill, wait for the process) goes on in a thread while the page is written, and ``run``
+#: joins it before it returns or raises
+_DEFERRED = threading.local()
+
+
+def _stop(km: Any) -> None:
+    """Shut ``km`` down: at once, or (inside :func:`run`) in a thread that ``run`` joins."""
+    threads = getattr(_DEFERRED, "threads", None)
+    if threads is None:
+        _shutdown(km)
+        return
+    t = threading.Thread(target=_shutdown, args=(km,), name="stiffkit-kernel-shutdown")
+    t.start()
+    threads.append(t)
+
+
 def execute(nb: Any, cwd: str, timeout: int = 900, progress: Any = None, km: Any = None) -> Any:
     """Execute ``nb`` in a fresh kernel of ``sys.executable`` with working directory ``cwd``.
 
@@ -199,7 +268,7 @@ def execute(nb: Any, cwd: str, timeout: int = 900, progress: Any = None, km: Any
         raise ReportError(f"the report notebook could not be run: {type(exc).__name__}: {_one_line(exc)}") from None
     finally:
         if km is not None:
-            _shutdown(km)
+            _stop(km)
     return nb
 
 
@@ -246,6 +315,16 @@ def run(description: str | os.PathLike, output: str | os.PathLike | None = None,
     ReportError
         The notebook failed, or writing failed (nothing is written).
     """
+    _DEFERRED.threads = []
+    try:
+        return _run(description, output, progress=progress, timeout=timeout, force=force)
+    finally:
+        stopping, _DEFERRED.threads = _DEFERRED.threads, None
+        for t in stopping:              # the kernel is gone when run returns or raises: no orphan
+            t.join()
+
+
+def _run(description, output, *, progress, timeout, force) -> dict:
     src = Path(description)
     out = Path(output) if output is not None else default_output(src)
     check_target(out, force)
