@@ -1,4 +1,4 @@
-"""What the report notebook shows: plain-HTML tables (no MathJax), figures, progress.
+"""What the report notebook shows: plain-HTML tables (no MathJax), progress; the figures from :mod:`.figures`.
 
 The tables are HTML strings (every user-supplied text escaped) wrapped in
 ``IPython.display.HTML`` by :func:`show`, each in a horizontal scroll box;
@@ -6,8 +6,8 @@ numbers are printed with 5 significant digits and their unit in every cell.
 Number formatting and the matrices come from :mod:`stiffkit.display` (the
 one helper of the book and the reports: ``0`` for an exact zero, never
 ``-0``; ``≈ 0`` for round-off with its value in the tooltip); this module
-adds what only a report shows (warnings, the input as given, internal loads,
-the figures).
+adds what only a report shows (warnings, the input as given, internal loads).
+The figures are :mod:`.figures`' (``draw_*``, importable from here as well).
 """
 from __future__ import annotations
 
@@ -23,11 +23,10 @@ import numpy as np
 from .. import display as _sd
 from ..display import LABELS, ROUND_OFF
 
-__all__ = ["fmt", "matrix_html", "warnings_html", "source_html", "conditioning_html", "internal_html", "vector_table", "kv_table", "show", "progress", "PROTOCOL_PREFIX",
-           "set_protocol", "header_html", "footer_html", "eigen_html", "deflection_html",
-           "eigenscrew_html", "show_results", "puu_internal_html", "singular_html", "ellipse_html", "draw_planar",
-           "draw_planar_ellipse", "draw_spatial", "draw_springs", "puu_parameters_html", "draw_puu",
-           "show_puu_poses", "draw_puu_maps", "global_html", "loaded_html"]
+__all__ = ["fmt", "matrix_html", "warnings_html", "source_html", "conditioning_html", "internal_html",
+           "vector_table", "kv_table", "show", "progress", "PROTOCOL_PREFIX", "set_protocol", "header_html",
+           "footer_html", "eigen_html", "deflection_html", "eigenscrew_html", "show_results", "puu_internal_html",
+           "singular_html", "ellipse_html", "puu_parameters_html", "show_puu_poses", "global_html", "loaded_html"]
 
 #: prefix of the progress lines the executor turns into a terminal progress bar
 PROTOCOL_PREFIX = "\x1bstiffkit-progress "
@@ -462,74 +461,6 @@ def ellipse_html(res: dict) -> str:
                   f"Compliance ellipse of P: major axis at {e['angle_deg']:.4g}° from x")
 
 
-def _legend_outside(ax) -> None:
-    """Move an axes' legend below the plot, where it covers no joint."""
-    leg = ax.get_legend()
-    if leg is None:
-        return
-    handles, labels = ax.get_legend_handles_labels()
-    leg.remove()
-    ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14),
-              ncol=min(3, max(1, len(labels))), frameon=False)
-
-
-def draw_planar(model: Any):
-    import matplotlib.pyplot as plt
-    from ..plotting.planar import draw_mechanism
-    fig, ax = plt.subplots(figsize=(6.5, 5.4), layout="constrained")
-    draw_mechanism(model, ax)
-    ax.set_title("The mechanism (base frame)")
-    _legend_outside(ax)
-    return ax
-
-
-def draw_planar_ellipse(model: Any, res: dict):
-    """The compliance ellipse at P on the mechanism and on its own; None (nothing drawn) when it does not exist."""
-    import matplotlib.pyplot as plt
-    from ..plotting.planar import draw_compliance_ellipse, draw_ellipses, draw_mechanism
-    e = res.get("ellipse")
-    if e is None:
-        return None
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 5), layout="constrained")
-    draw_mechanism(model, a1, frames=False, labels=False)
-    P = np.asarray(res["point"], float)
-    size = model.size() or 1.0
-    scale = 0.3 * size / e["semi_axes"][0]
-    draw_compliance_ellipse(res["translational_compliance"], P, scale, a1, ec="tab:purple",
-                            label=f"deflection of P under {scale:.3g} N (true scale)")
-    a1.legend(fontsize=7)
-    _legend_outside(a1)
-    a1.set_title("compliance ellipse at P")
-    unit = 10.0 ** np.floor(np.log10(e["semi_axes"][0]))
-    draw_ellipses({"P": res["translational_compliance"]}, a2, unit=unit)
-    a2.set_title("compliance ellipse (deflection per N)")
-    return fig
-
-
-def draw_spatial(model: Any):
-    import matplotlib.pyplot as plt
-    from ..plotting.spatial import draw_mechanism_3d
-    fig = plt.figure(figsize=(8, 5.5))
-    ax = fig.add_subplot(projection="3d")
-    pts = np.concatenate([np.array([np.asarray(p, float) for p in a.points]) for a in model.arms])
-    span = float(np.ptp(pts, axis=0).max()) or 1.0
-    draw_mechanism_3d(model, ax, axis_length=0.08 * span, title="The mechanism (base frame)")
-    return ax
-
-
-def draw_springs(K: Any, origin: Any):
-    import matplotlib.pyplot as plt
-    from ..plotting.screws import draw_screw_springs
-    from .analysis import eigenscrew_rows
-    if eigenscrew_rows(K) is None:
-        return None
-    fig = plt.figure(figsize=(9, 5.4))
-    ax = fig.add_subplot(projection="3d")
-    draw_screw_springs(np.asarray(K, float), origin=np.asarray(origin, float), ax=ax,
-                       title="Eigenscrew springs about the reference point")
-    return ax
-
-
 def puu_parameters_html(desc: dict) -> str:
     import math
     p = desc["parameters"]
@@ -549,19 +480,6 @@ def puu_parameters_html(desc: dict) -> str:
     return kv_table(rows, "PUU3 parameters (SI; angles in degrees)", raw=True)
 
 
-def draw_puu(model: Any, desc: dict):
-    import matplotlib.pyplot as plt
-    from ..plotting.puu import draw_machine
-    from .build import puu_poses
-    P = np.round(puu_poses(model, desc)[:4], 12) + 0.0      # no "-0" from round-off in the titles
-    fig = plt.figure(figsize=(5.2 * len(P), 5), layout="constrained")
-    for i, p in enumerate(P):
-        ax = fig.add_subplot(1, len(P), i + 1, projection="3d")
-        draw_machine(model, p, ax=ax)
-        _legend_outside(ax)
-    return fig
-
-
 def show_puu_poses(res: dict, desc: dict | None = None) -> None:
     stroke = desc["parameters"]["stroke"] if desc else 0.0
     for i, r in enumerate(res["poses"]):
@@ -578,31 +496,6 @@ def show_puu_poses(res: dict, desc: dict | None = None) -> None:
         show(deflection_html(r["deflections"], 6, f"Deflections of P at pose {i + 1}"))
 
 
-def draw_puu_maps(res: dict):
-    import matplotlib.pyplot as plt
-    m = res.get("map")
-    if m is None:
-        show("<p><em>No map asked for (<code>map: false</code>).</em></p>")
-        return None
-    X, Y = np.meshgrid(np.asarray(m["x"]), np.asarray(m["y"]), indexing="ij")
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), layout="constrained")
-    for ax, key, name in zip(axes, ("min", "max"), ("minimum", "maximum")):
-        V = np.asarray(m[key], dtype=float)
-        if not np.isfinite(V).any():
-            ax.set_title(f"{name}: no reachable pose at z = {m['z'] * 1e3:.4g} mm")
-            continue
-        s = 10.0 ** np.floor(np.log10(np.nanmax(np.abs(V))))
-        cs = ax.contourf(X * 1e3, Y * 1e3, V / s, levels=15, cmap="viridis")
-        fig.colorbar(cs, ax=ax, label=f"{name} eigenvalue of {m['variant']} (×{s:.0e}, SI)")
-        ax.set_aspect("equal")
-        ax.set(xlabel="x (mm)", ylabel="y (mm)", title=f"{name} stiffness, z = {m['z'] * 1e3:.4g} mm")
-    show(vector_table(["", "lowest", "highest"],
-                      [["minimum eigenvalue over the section"] + list(m["range_min"] or [None, None]),
-                       ["maximum eigenvalue over the section"] + list(m["range_max"] or [None, None])],
-                      f"Map ({m['n']}×{m['n']} poses, half width {m['half'] * 1e3:.4g} mm)"))
-    return fig
-
-
 def global_html(res: dict) -> str:
     w = res.get("workspace")
     if w is None:
@@ -616,3 +509,9 @@ def global_html(res: dict) -> str:
             ("global maximum stiffness", fmt(w["max"]))]
     return kv_table([(k, v if k.startswith("global") else _e(v)) for k, v in rows], "Global indices (SI units)",
                     raw=True)
+
+
+# the figures (a module of their own, documented there), importable from here as the template's cells call
+# them (``rd.draw_*``)
+from .figures import (draw_planar, draw_planar_ellipse, draw_puu, draw_puu_maps, draw_spatial,  # noqa: E402
+                      draw_springs)

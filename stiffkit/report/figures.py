@@ -1,0 +1,145 @@
+"""What the report notebook draws: the mechanism, the compliance ellipse, the eigenscrew springs, the 3-PUU maps.
+
+Each ``draw_*`` makes one matplotlib figure (the notebook's inline backend
+shows it; the cell ends with ``plt.show()``) from the model and the numbers of
+:mod:`.analysis`; the drawing itself is :mod:`stiffkit.plotting`'s.  The
+figures have fixed layouts (:data:`_PLANAR_AXES` and the others) instead of
+matplotlib's constrained layout.  The names are also importable from
+:mod:`.display`, the module the template's cells call them from (``rd``).
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+__all__ = ["draw_planar", "draw_planar_ellipse", "draw_spatial", "draw_springs", "draw_puu", "draw_puu_maps"]
+
+
+def _legend_outside(ax) -> None:
+    """Move an axes' legend below the plot, where it covers no joint."""
+    leg = ax.get_legend()
+    if leg is None:
+        return
+    handles, labels = ax.get_legend_handles_labels()
+    leg.remove()
+    ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14),
+              ncol=min(3, max(1, len(labels))), frameon=False)
+
+
+#: Fixed axes rectangles (figure fractions: left, bottom, width, height) of the report's figures, those that
+#: matplotlib's constrained layout gives on the examples (measured, rounded).  Constrained layout measures
+#: every text of a figure once more before it is drawn: 0.05-0.25 s per figure, a tenth of a report.  The
+#: page's figures are cropped to what is drawn (the inline backend's ``bbox_inches="tight"``), so a longer
+#: legend or wider tick labels than the examples' make the image larger and nothing is cut off.
+_PLANAR_AXES = (0.118, 0.218, 0.875, 0.565)
+_ELLIPSE_AXES = ((0.078, 0.201, 0.409, 0.647), (0.599, 0.099, 0.386, 0.85))
+_MAP_AXES = ((0.066, 0.117, 0.326, 0.815), (0.567, 0.117, 0.326, 0.815))
+_MAP_COLORBARS = ((0.421, 0.091, 0.049, 0.868), (0.922, 0.091, 0.049, 0.868))
+#: one 3-PUU pose: 5.2 in wide, the axes 0.6 in from its left edge, 3.75 in wide (figure height 5 in)
+_PUU_POSE = (5.2, 0.6, 3.75, 0.2, 0.75)
+
+
+def draw_planar(model: Any):
+    import matplotlib.pyplot as plt
+    from ..plotting.planar import draw_mechanism
+    fig = plt.figure(figsize=(6.5, 5.4))
+    ax = fig.add_axes(_PLANAR_AXES)
+    draw_mechanism(model, ax)
+    ax.set_title("The mechanism (base frame)")
+    _legend_outside(ax)
+    return ax
+
+
+def draw_planar_ellipse(model: Any, res: dict):
+    """The compliance ellipse at P on the mechanism and on its own; None (nothing drawn) when it does not exist."""
+    import matplotlib.pyplot as plt
+    from ..plotting.planar import draw_compliance_ellipse, draw_ellipses, draw_mechanism
+    e = res.get("ellipse")
+    if e is None:
+        return None
+    fig = plt.figure(figsize=(11, 5))
+    a1, a2 = (fig.add_axes(r) for r in _ELLIPSE_AXES)
+    draw_mechanism(model, a1, frames=False, labels=False)
+    P = np.asarray(res["point"], float)
+    size = model.size() or 1.0
+    scale = 0.3 * size / e["semi_axes"][0]
+    draw_compliance_ellipse(res["translational_compliance"], P, scale, a1, ec="tab:purple",
+                            label=f"deflection of P under {scale:.3g} N (true scale)")
+    a1.legend(fontsize=7)
+    _legend_outside(a1)
+    a1.set_title("compliance ellipse at P")
+    unit = 10.0 ** np.floor(np.log10(e["semi_axes"][0]))
+    draw_ellipses({"P": res["translational_compliance"]}, a2, unit=unit)
+    a2.set_title("compliance ellipse (deflection per N)")
+    return fig
+
+
+def draw_spatial(model: Any):
+    import matplotlib.pyplot as plt
+    from ..plotting.spatial import draw_mechanism_3d
+    fig = plt.figure(figsize=(8, 5.5))
+    ax = fig.add_subplot(projection="3d")
+    pts = np.concatenate([np.array([np.asarray(p, float) for p in a.points]) for a in model.arms])
+    span = float(np.ptp(pts, axis=0).max()) or 1.0
+    draw_mechanism_3d(model, ax, axis_length=0.08 * span, title="The mechanism (base frame)")
+    return ax
+
+
+def draw_springs(K: Any, origin: Any):
+    import matplotlib.pyplot as plt
+    from ..plotting.screws import draw_screw_springs
+    from .analysis import eigenscrew_rows
+    if eigenscrew_rows(K) is None:
+        return None
+    fig = plt.figure(figsize=(9, 5.4))
+    ax = fig.add_subplot(projection="3d")
+    draw_screw_springs(np.asarray(K, float), origin=np.asarray(origin, float), ax=ax,
+                       title="Eigenscrew springs about the reference point")
+    return ax
+
+
+def draw_puu(model: Any, desc: dict):
+    import matplotlib.pyplot as plt
+    from ..plotting.puu import draw_machine
+    from .build import puu_poses
+    P = np.round(puu_poses(model, desc)[:4], 12) + 0.0      # no "-0" from round-off in the titles
+    step, left, width, bottom, height = _PUU_POSE
+    W = step * len(P)
+    fig = plt.figure(figsize=(W, 5))
+    for i, p in enumerate(P):
+        ax = fig.add_axes(((step * i + left) / W, bottom, width / W, height), projection="3d")
+        draw_machine(model, p, ax=ax)
+        _legend_outside(ax)
+    return fig
+
+
+def draw_puu_maps(res: dict):
+    import matplotlib.pyplot as plt
+    m = res.get("map")
+    if m is None:
+        from .display import show
+        show("<p><em>No map asked for (<code>map: false</code>).</em></p>")
+        return None
+    X, Y = np.meshgrid(np.asarray(m["x"]), np.asarray(m["y"]), indexing="ij")
+    fig = plt.figure(figsize=(11, 4.4))
+    axes = [fig.add_axes(r) for r in _MAP_AXES]
+    for ax, cax, key, name in zip(axes, _MAP_COLORBARS, ("min", "max"), ("minimum", "maximum")):
+        V = np.asarray(m[key], dtype=float)
+        if not np.isfinite(V).any():
+            ax.set_title(f"{name}: no reachable pose at z = {m['z'] * 1e3:.4g} mm")
+            continue
+        s = 10.0 ** np.floor(np.log10(np.nanmax(np.abs(V))))
+        cs = ax.contourf(X * 1e3, Y * 1e3, V / s, levels=15, cmap="viridis")
+        bar = fig.add_axes(cax)
+        bar.set_box_aspect(20)          # the bar of ``colorbar(ax=...)``: 20 times as high as wide, at the left
+        bar.set_anchor("W")
+        fig.colorbar(cs, cax=bar, label=f"{name} eigenvalue of {m['variant']} (×{s:.0e}, SI)")
+        ax.set_aspect("equal")
+        ax.set(xlabel="x (mm)", ylabel="y (mm)", title=f"{name} stiffness, z = {m['z'] * 1e3:.4g} mm")
+    from .display import show, vector_table
+    show(vector_table(["", "lowest", "highest"],
+                      [["minimum eigenvalue over the section"] + list(m["range_min"] or [None, None]),
+                       ["maximum eigenvalue over the section"] + list(m["range_max"] or [None, None])],
+                      f"Map ({m['n']}×{m['n']} poses, half width {m['half'] * 1e3:.4g} mm)"))
+    return fig
