@@ -15,7 +15,7 @@ from ..checks import check_array, check_positive
 from ..errors import InvalidParameterError
 from ..screws import Eigenscrews, centre_of_stiffness, eigenscrews
 
-__all__ = ["helix", "draw_screw_springs", "draw_centre_section", "SPRING_COLOURS"]
+__all__ = ["helix", "screw_spring_geometry", "draw_screw_springs", "draw_centre_section", "SPRING_COLOURS"]
 
 #: one colour per spring s1..s6
 SPRING_COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b")
@@ -64,6 +64,55 @@ def helix(centre: Any, direction: Any, length: float, radius: float, turns: floa
                                                 + hand * np.sin(s)[:, None] * v))
 
 
+def screw_spring_geometry(screws: Eigenscrews | Any, origin: Any = (0.0, 0.0, 0.0),
+                          half_length: float | None = None, radius: float | None = None,
+                          outlines: Sequence[Any] = (), centre: bool = True) -> dict:
+    """What :func:`draw_screw_springs` draws, as coordinates (m, in the drawing frame).
+
+    Returns
+    -------
+    dict
+        ``origin`` (3,); ``axes`` (6, 2, 3) end points of each spring's axis; ``glyphs`` list of 6
+        helices (samples, 3); ``points`` (6, 3) the ``r_i``; ``labels`` the six legend labels;
+        ``outlines`` the closed polylines (m + 1, 3); ``centre`` (3,) the centre of stiffness (or
+        None); ``mid`` (3,) and ``half`` the cube the limits span.
+    """
+    es = screws if isinstance(screws, Eigenscrews) else eigenscrews(screws)
+    o = check_array("origin", origin, (3,))
+    r = es.point + o
+    spread = float(np.abs(es.point).max())
+    if half_length is None:
+        half_length = max(0.6 * spread, 0.02)
+    half_length = check_positive("half_length", half_length)
+    radius = half_length / 8 if radius is None else check_positive("radius", radius)
+    pts = [o]
+    closed_outlines = []
+    for poly in outlines:
+        poly = check_array("outlines[...]", poly, (None, 3))
+        closed_outlines.append(np.vstack([poly, poly[:1]]))
+        pts.append(poly)
+    axes, glyphs, labels = [], [], []
+    for i in range(6):
+        n, h, k = es.direction[i], es.pitch[i], es.spring_constant[i]
+        line = np.array([r[i] - half_length * n, r[i] + half_length * n])
+        side = 1.0 if h > 0 else -1.0
+        glyph = helix(r[i] + side * 0.55 * half_length * n, n, 0.6 * half_length, radius,
+                      turns=3.5, right_handed=h > 0)
+        axes.append(line)
+        glyphs.append(glyph)
+        pts += [line, glyph]
+        hand = "right" if h > 0 else "left"
+        labels.append(f"$s_{i + 1}$: k = {k:.4g} N/m, h = {1e3 * h:+.3g} mm ({hand})")
+    c = None
+    if centre:
+        c = centre_of_stiffness(es.stiffness()) + o
+        pts.append(c)
+    allp = np.vstack([np.atleast_2d(p) for p in pts])
+    lo, hi = allp.min(axis=0), allp.max(axis=0)
+    return dict(origin=o, axes=np.array(axes), glyphs=glyphs, points=r, labels=labels,
+                outlines=closed_outlines, centre=c, mid=0.5 * (lo + hi), half=0.5 * (hi - lo).max() * 1.05)
+
+
 def draw_screw_springs(screws: Eigenscrews | Any, origin: Any = (0.0, 0.0, 0.0), ax=None,
                        half_length: float | None = None, radius: float | None = None,
                        outlines: Sequence[Any] = (), centre: bool = True,
@@ -103,48 +152,28 @@ def draw_screw_springs(screws: Eigenscrews | Any, origin: Any = (0.0, 0.0, 0.0),
     Axes3D
     """
     es = screws if isinstance(screws, Eigenscrews) else eigenscrews(screws)
-    o = check_array("origin", origin, (3,))
-    r = es.point + o
-    spread = float(np.abs(es.point).max())
-    if half_length is None:
-        half_length = max(0.6 * spread, 0.02)
-    half_length = check_positive("half_length", half_length)
-    radius = half_length / 8 if radius is None else check_positive("radius", radius)
+    g = screw_spring_geometry(es, origin, half_length, radius, outlines, centre)
     if ax is None:
         fig = plt.figure(figsize=(9.0, 5.4))
         ax = fig.add_subplot(projection="3d")
-    pts = [o]
-    for poly in outlines:
-        poly = check_array("outlines[...]", poly, (None, 3))
-        closed = np.vstack([poly, poly[:1]])
+    for closed in g["outlines"]:
         ax.plot(*closed.T, color="0.55", lw=1.5)
-        pts.append(poly)
     handles = []
     for i in range(6):
         col = SPRING_COLOURS[i]
-        n, h, k = es.direction[i], es.pitch[i], es.spring_constant[i]
-        line = np.array([r[i] - half_length * n, r[i] + half_length * n])
-        ax.plot(*line.T, color=col, lw=1.2, alpha=0.8)
-        side = 1.0 if h > 0 else -1.0
-        glyph = helix(r[i] + side * 0.55 * half_length * n, n, 0.6 * half_length, radius,
-                      turns=3.5, right_handed=h > 0)
-        ax.plot(*glyph.T, color=col, lw=2.2)
-        ax.scatter(*r[i], color=col, s=14, depthshade=False)
-        pts += [line, glyph]
-        hand = "right" if h > 0 else "left"
-        handles.append(Line2D([], [], color=col, lw=2.2,
-                              label=f"$s_{i + 1}$: k = {k:.4g} N/m, h = {1e3 * h:+.3g} mm ({hand})"))
+        ax.plot(*g["axes"][i].T, color=col, lw=1.2, alpha=0.8)
+        ax.plot(*g["glyphs"][i].T, color=col, lw=2.2)
+        ax.scatter(*g["points"][i], color=col, s=14, depthshade=False)
+        handles.append(Line2D([], [], color=col, lw=2.2, label=g["labels"][i]))
+    o = g["origin"]
     ax.scatter(*o, color="k", s=30, depthshade=False)
     ax.text(*o, "  P", color="k")
     if centre:
-        c = centre_of_stiffness(es.stiffness()) + o
+        c = g["centre"]
         ax.scatter(*c, color="k", marker="*", s=120, depthshade=False)
         ax.text(*c, "  centre", color="k")
-        pts.append(c)
         handles.append(Line2D([], [], color="k", marker="*", ls="", ms=10, label="centre of stiffness"))
-    allp = np.vstack([np.atleast_2d(p) for p in pts])
-    lo, hi = allp.min(axis=0), allp.max(axis=0)
-    mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo).max() * 1.05
+    mid, half = g["mid"], g["half"]
     ax.set_xlim(mid[0] - half, mid[0] + half)
     ax.set_ylim(mid[1] - half, mid[1] + half)
     ax.set_zlim(mid[2] - half, mid[2] + half)
