@@ -11,7 +11,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["draw_machine", "plot_workspace_3d", "plot_workspace_sections", "plot_eigen_maps",
+__all__ = ["draw_machine", "machine_geometry", "machine_view", "plot_workspace_3d", "plot_workspace_sections", "plot_eigen_maps",
            "plot_sweeps", "plot_trajectory", "plot_displacements"]
 
 _LEG_COLOURS = ("tab:red", "tab:green", "tab:blue")
@@ -44,48 +44,125 @@ def draw_machine(model: Any, p: Any | None = None, ax: Any = None, title: str | 
     matplotlib 3-D Axes
     """
     ax = _ax3d(ax)
-    p = model.home() if p is None else np.asarray(p, float)
-    d = model.ik(p)                              # raises if out of reach
-    L = model.legs(p)
-    mm = 1e3
-    t = np.linspace(0, 2 * np.pi, 121)
-    ax.plot(model.a * np.cos(t) * mm, model.a * np.sin(t) * mm, 0 * t, color="0.6", lw=0.8)
-    A = L["A"]
-    tri = np.vstack([A, A[:1]]) * mm
-    ax.plot(tri[:, 0], tri[:, 1], tri[:, 2], color="0.3", lw=1.5, label="base $A_1A_2A_3$")
+    g = machine_geometry(model, p)
+    ax.plot(*g["circle"], color="0.6", lw=0.8)
+    ax.plot(*g["base"].T, color="0.3", lw=1.5, label="base $A_1A_2A_3$")
     for i in range(3):
         c = _LEG_COLOURS[i]
-        r0 = (A[i] - model.stroke * model.h[i]) * mm
-        r1 = (A[i] + model.stroke * model.h[i]) * mm
-        ax.plot(*zip(r0, r1), color="0.45", lw=4, alpha=0.5, solid_capstyle="butt")
-        C, B = L["C"][i] * mm, L["B"][i] * mm
-        # (rounded, + 0.0: a stroke that rounds to zero reads "0.0 mm", never "-0.0 mm")
-        ax.plot(*zip(C, B), color=c, lw=2.5, label=f"leg {i + 1} ($d_{i + 1}$ = {round(d[i] * mm, 1) + 0.0:.1f} mm)")
-        ax.scatter(*C, color=c, s=30, depthshade=False)
-        ax.scatter(*B, color=c, s=18, depthshade=False)
-        ax.text(*(A[i] * mm * 1.08), f"$A_{i + 1}$", fontsize=8)
-    Bp = np.vstack([L["B"], L["B"][:1]]) * mm
-    ax.plot(Bp[:, 0], Bp[:, 1], Bp[:, 2], color="k", lw=1.8)
-    ax.plot_trisurf(L["B"][:, 0] * mm, L["B"][:, 1] * mm, L["B"][:, 2] * mm, color="0.8", alpha=0.5)
-    ax.scatter(*(p * mm), color="k", s=25, marker="x", depthshade=False)
-    ax.text(*(p * mm + [0, 0, -25]), "P", fontsize=9)
+        ax.plot(*g["rails"][i].T, color="0.45", lw=4, alpha=0.5, solid_capstyle="butt")
+        ax.plot(*g["legs"][i].T, color=c, lw=2.5, label=g["leg_labels"][i])
+        ax.scatter(*g["legs"][i][0], color=c, s=30, depthshade=False)
+        ax.scatter(*g["legs"][i][1], color=c, s=18, depthshade=False)
+        ax.text(*g["A_labels"][i], f"$A_{i + 1}$", fontsize=8)
+    ax.plot(*g["platform"].T, color="k", lw=1.8)
+    ax.plot_trisurf(*g["plate"].T, color="0.8", alpha=0.5)
+    ax.scatter(*g["P"], color="k", s=25, marker="x", depthshade=False)
+    ax.text(*(g["P"] + [0, 0, -25]), "P", fontsize=9)
     if show_frames:
-        s = 0.6 * model.b * mm
-        for origin in (np.zeros(3), p * mm):
+        s = 0.6 * model.b * 1e3
+        for origin in (np.zeros(3), g["P"]):
             for e, col in zip(np.eye(3), ("r", "g", "b")):
                 ax.quiver(*origin, *(s * e), color=col, lw=1, arrow_length_ratio=0.15)
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     ax.set_zlabel("z (mm)")
-    lim = 1.1 * model.a * mm
+    _machine_limits(ax, g)
+    ax.legend(loc="upper left", fontsize=7)
+    ax.set_title(title or g["title"])
+    return ax
+
+
+def machine_geometry(model: Any, p: Any | None = None) -> dict:
+    """What :func:`draw_machine` draws, in mm: the lines, points and labels of the machine at pose p.
+
+    Returns
+    -------
+    dict
+        ``circle`` (3, 121) the base circle; ``base`` (4, 3) and ``platform`` (4, 3) closed triangles;
+        ``plate`` (3, 3) the platform's joints B_i; ``rails`` and ``legs`` (3, 2, 3) end points (a
+        leg from its slider C_i to B_i); ``A_labels`` (3, 3) where ``A_i`` is written; ``P`` (3,);
+        ``leg_labels`` (legend, with the strokes d_i); ``lim``, ``zlo`` the limits; ``title``.
+        Raises what ``model.ik`` raises out of reach.
+    """
+    p = model.home() if p is None else np.asarray(p, float)
+    d = model.ik(p)                              # raises if out of reach
+    L = model.legs(p)
+    mm = 1e3
+    t = np.linspace(0, 2 * np.pi, 121)
+    A = L["A"]
+    rails = np.array([[(A[i] - model.stroke * model.h[i]) * mm, (A[i] + model.stroke * model.h[i]) * mm]
+                      for i in range(3)])
+    # (rounded, + 0.0: a stroke that rounds to zero reads "0.0 mm", never "-0.0 mm")
+    labels = [f"leg {i + 1} ($d_{i + 1}$ = {round(d[i] * mm, 1) + 0.0:.1f} mm)" for i in range(3)]
+    return dict(circle=np.array([model.a * np.cos(t) * mm, model.a * np.sin(t) * mm, 0 * t]),
+                base=np.vstack([A, A[:1]]) * mm, rails=rails,
+                legs=np.stack([L["C"] * mm, L["B"] * mm], axis=1), leg_labels=labels,
+                A_labels=A * mm * 1.08, platform=np.vstack([L["B"], L["B"][:1]]) * mm, plate=L["B"] * mm,
+                P=p * mm, lim=1.1 * model.a * mm,
+                zlo=min(p[2] * mm - 30, float(np.min(L["C"][:, 2])) * mm - 30),
+                title=f"3-PUU at P = ({p[0] * mm:.0f}, {p[1] * mm:.0f}, {p[2] * mm:.0f}) mm")
+
+
+def _machine_limits(ax, g):
+    lim, zlo = g["lim"], g["zlo"]
     ax.set_xlim(-lim, lim)
     ax.set_ylim(-lim, lim)
-    zlo = min(p[2] * mm - 30, float(np.min(L["C"][:, 2])) * mm - 30)
     ax.set_zlim(zlo, 40)
     ax.set_box_aspect((2 * lim, 2 * lim, 40 - zlo))
-    ax.legend(loc="upper left", fontsize=7)
-    ax.set_title(title or f"3-PUU at P = ({p[0] * mm:.0f}, {p[1] * mm:.0f}, {p[2] * mm:.0f}) mm")
-    return ax
+
+
+def machine_view(ax: Any, box_aspect: Sequence[float] | None = None) -> Any:
+    """:func:`draw_machine` (without frames) built once in the 3-D axes ``ax``, redrawn in place.
+
+    Returns
+    -------
+    callable
+        ``update(model, p=None, title=None)`` moves every artist to the machine at pose p (the
+        artists are kept: no clearing). ``box_aspect`` replaces the machine's box aspect if given.
+    """
+    circle, = ax.plot([], [], [], color="0.6", lw=0.8)
+    base, = ax.plot([], [], [], color="0.3", lw=1.5, label="base $A_1A_2A_3$")
+    legs = []
+    for i in range(3):
+        c = _LEG_COLOURS[i]
+        legs.append((ax.plot([], [], [], color="0.45", lw=4, alpha=0.5, solid_capstyle="butt")[0],
+                     ax.plot([], [], [], color=c, lw=2.5, label=f"leg {i + 1}")[0],
+                     ax.plot([], [], [], "o", color=c, ms=30 ** 0.5, mew=1.5, ls="none")[0],   # scatter s=30
+                     ax.plot([], [], [], "o", color=c, ms=18 ** 0.5, mew=1.5, ls="none")[0],   # s=18
+                     ax.text(0.0, 0.0, 0.0, f"$A_{i + 1}$", fontsize=8)))
+    platform, = ax.plot([], [], [], color="k", lw=1.8)
+    plate = [None]
+    p_mark, = ax.plot([], [], [], "x", color="k", ms=5.0, mew=1.5, ls="none")                  # s=25
+    p_text = ax.text(0.0, 0.0, 0.0, "P", fontsize=9)
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_zlabel("z (mm)")
+    legend = ax.legend(loc="upper left", fontsize=7)
+    texts = legend.get_texts()
+    title_artist = ax.set_title("")
+
+    def update(model: Any, p: Any | None = None, title: str | None = None) -> None:
+        g = machine_geometry(model, p)
+        circle.set_data_3d(*g["circle"])
+        base.set_data_3d(*g["base"].T)
+        for i, (rail, leg, c_dot, b_dot, a_text) in enumerate(legs):
+            rail.set_data_3d(*g["rails"][i].T)
+            leg.set_data_3d(*g["legs"][i].T)
+            c_dot.set_data_3d(*g["legs"][i][:1].T)
+            b_dot.set_data_3d(*g["legs"][i][1:].T)
+            a_text.set_position_3d(g["A_labels"][i])
+            texts[1 + i].set_text(g["leg_labels"][i])
+        platform.set_data_3d(*g["platform"].T)
+        if plate[0] is not None:
+            plate[0].remove()
+        plate[0] = ax.plot_trisurf(*g["plate"].T, color="0.8", alpha=0.5)
+        p_mark.set_data_3d(*g["P"][:, None])
+        p_text.set_position_3d(g["P"] + [0, 0, -25])
+        _machine_limits(ax, g)
+        if box_aspect is not None:
+            ax.set_box_aspect(box_aspect)
+        title_artist.set_text(title or g["title"])
+    return update
 
 
 def plot_workspace_3d(points: np.ndarray, ax: Any = None, cube: np.ndarray | None = None,
