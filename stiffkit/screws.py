@@ -49,7 +49,6 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
-import scipy.linalg
 
 from .checks import check_array, check_positive
 from .errors import InvalidParameterError, SingularStiffnessError
@@ -275,6 +274,7 @@ def eigenscrews(K: Any, *, cluster_rtol: float = 1e-9) -> Eigenscrews:
     K = check_spatial_stiffness("K", K)
     cluster_rtol = check_positive("cluster_rtol", cluster_rtol)
     # Delta t = mu K t  <=>  K Delta e = lambda e with e = Delta t, lambda = 1/mu
+    import scipy.linalg     # here, not at the top: importing stiffkit.screws does not load scipy
     mu, T = scipy.linalg.eigh(DELTA, K)
     lam = 1.0 / mu
     atol = cluster_rtol * np.abs(lam).max()

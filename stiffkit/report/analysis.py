@@ -252,10 +252,10 @@ def loaded_case(mech: Any, desc: dict, limit: bool = True) -> dict | None:
     >>> r["status"], round(r["stiffness_difference"], 4), round(r["displacement_difference"], 4)
     ('ok', 0.315, 0.0085)
     """
-    from .. import loaded
     ld = desc.get("load")
     if ld is None:
         return None
+    from .. import loaded       # here: it imports scipy, which a report without a load block never needs
     if desc.get("kind") == "puu3":
         from ..puu import loaded as puu_loaded
         w = np.asarray(ld["wrench"], float)
@@ -352,6 +352,20 @@ def spatial(mech: Any, desc: dict) -> dict:
             "eigenscrews": eigenscrew_rows(K), "deflections": defl, "internal": _internal(mech, desc, defl)}
 
 
+def kernel_cache_dir() -> str:
+    """Where numba keeps its cache of the 3-PUU kernels: ``NUMBA_CACHE_DIR``, or ``__pycache__`` beside them."""
+    import os
+    from .. import __file__ as package
+    return os.environ.get("NUMBA_CACHE_DIR") or os.path.join(os.path.dirname(package), "puu", "__pycache__")
+
+
+def kernel_cache_exists() -> bool:
+    """True when numba's cache holds compiled 3-PUU kernels (found without importing numba or the kernels)."""
+    import glob
+    import os
+    return bool(glob.glob(os.path.join(kernel_cache_dir(), "**", "kernels.*.nbi"), recursive=True))
+
+
 def fast_path_ready() -> bool:
     """True when the compiled (numba) 3-PUU kernels are in numba's cache, so using them costs no compilation.
 
@@ -359,16 +373,13 @@ def fast_path_ready() -> bool:
     would take longer than the numpy path over a report's poses: the report
     then uses numpy (the same numbers, to 1e-9).
     """
-    import glob
-    import os
     try:
         from ..puu import kernels
     except ImportError:
         return False
     if not getattr(kernels, "_numba", None):
         return False
-    where = os.environ.get("NUMBA_CACHE_DIR") or os.path.join(os.path.dirname(kernels.__file__), "__pycache__")
-    return bool(glob.glob(os.path.join(where, "**", "kernels.*.nbi"), recursive=True))
+    return kernel_cache_exists()
 
 
 def _extremes(model: Any, P: np.ndarray, variant: str, backend: str) -> np.ndarray:

@@ -14,7 +14,9 @@ nbclient's ``kernel_info`` request once this is done.
 
 Nothing here computes a result or changes a setting the notebook sees: the
 modules are imported, not called, and the one name bound in the kernel's
-namespace (``exec_lines`` runs there) is deleted again.  A report executed
+namespace (``exec_lines`` runs there) is deleted again.  The one exception
+changes no number: a 3-PUU kernel whose numba cache is empty is started
+without numba, as the command itself runs (:func:`_without_uncached_numba`).  A report executed
 without the preload (a kernel started by hand, the retry after a stall)
 shows the same numbers and figures.
 
@@ -36,10 +38,12 @@ MODULES = {
          "IPython.display"],
     "planar": ["stiffkit.planar", "stiffkit.plotting.planar", "stiffkit.report.internal"],
     "spatial": ["stiffkit.spatial", "stiffkit.plotting.spatial", "stiffkit.plotting.screws", "stiffkit.screws",
-                "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
+                "scipy.linalg", "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
     "puu3": ["stiffkit.puu.model", "stiffkit.puu.kernels", "stiffkit.indices", "stiffkit.plotting.puu",
-             "stiffkit.plotting.screws", "stiffkit.screws", "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
+             "stiffkit.plotting.screws", "stiffkit.screws", "scipy.linalg", "stiffkit.report.internal",
+             "mpl_toolkits.mplot3d"],
 }
+# (scipy.linalg: the eigenscrews, ``stiffkit.screws.eigenscrews``, which imports it on first use)
 
 #: the modules of the loaded case (key ``load``), only when the description has one: ``stiffkit.loaded``
 #: imports scipy, which a planar report without it never needs
@@ -62,8 +66,31 @@ def warm(kind: str = "", load: bool = False) -> None:
     A module that fails to import here fails again, with its message, in the
     notebook cell that imports it.
     """
+    if kind == "puu3":
+        _without_uncached_numba()
     for name in MODULES[""] + MODULES.get(kind, []) + (LOAD_MODULES.get(kind, []) if load else []):
         try:
             importlib.import_module(name)
         except Exception:           # noqa: BLE001 -- the notebook's own import reports it
             pass
+
+
+def _without_uncached_numba() -> None:
+    """Leave numba out of a 3-PUU report's kernel when its cache holds no compiled kernels.
+
+    The report then computes with numpy anyway (:func:`.analysis.fast_path_ready`: compiling would
+    take longer than the numpy path), and importing numba costs 0.2-0.3 s of the kernel's start-up, so
+    the kernel does what the command's own process does (``stiffkit.cli``): ``import numba`` raises
+    ImportError, which ``stiffkit.puu.kernels`` expects (``HAVE_NUMBA`` False).  The numbers are the ones
+    the notebook gives re-run in Jupyter with numba installed and the same empty cache (numpy there as
+    well).  A kernel that has numba loaded already, or a warm cache, is left alone.
+    """
+    import sys
+    if "numba" in sys.modules:
+        return
+    try:
+        from .analysis import kernel_cache_exists
+        if not kernel_cache_exists():
+            sys.modules["numba"] = None
+    except Exception:           # noqa: BLE001 -- then numba is imported as usual
+        pass
