@@ -33,6 +33,7 @@ parts:
         sections:
           - file: book/api/errors-checks
           - file: book/api/springs
+          - file: book/api/matrices
           - file: book/api/assembly
           - file: book/api/planar
           - file: book/api/spatial
