@@ -7,14 +7,42 @@ compute.  Lengths are drawn in mm, stiffnesses in the units of K.
 """
 from __future__ import annotations
 
+import math
 from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["draw_machine", "machine_geometry", "machine_view", "plot_workspace_3d", "plot_workspace_sections", "plot_eigen_maps",
+from ..errors import InvalidParameterError
+
+__all__ = ["draw_machine", "machine_geometry", "machine_view", "eigenvalue_label", "plot_workspace_3d", "plot_workspace_sections", "plot_eigen_maps",
            "plot_sweeps", "plot_trajectory", "plot_displacements"]
 
 _LEG_COLOURS = ("tab:red", "tab:green", "tab:blue")
+
+
+def eigenvalue_label(name: str, scale: float = 1.0) -> str:
+    """Axis label of an eigenvalue of the 3-PUU's K drawn divided by ``scale`` (a power of ten).
+
+    K mixes N/m and N m/rad, so its eigenvalues have no single unit: they are given in SI units (of the
+    entries), in multiples of the power of ten, never as a formatter's offset text.
+
+    >>> eigenvalue_label("maximum", 1e8)
+    'maximum eigenvalue of K ($10^{8}$, SI units)'
+    >>> eigenvalue_label("minimum")
+    'minimum eigenvalue of K (SI units)'
+    """
+    k = round(math.log10(scale))
+    if scale <= 0 or not math.isclose(scale, 10.0 ** k):
+        raise InvalidParameterError("scale", scale, "must be a power of ten")
+    return f"{name} eigenvalue of K (SI units)" if k == 0 else f"{name} eigenvalue of K ($10^{{{k}}}$, SI units)"
+
+
+def plain_ticks(axis: Any) -> None:
+    """Plain tick labels on ``axis`` (no offset, no scientific multiplier): the label carries the scale."""
+    from matplotlib.ticker import ScalarFormatter
+    f = ScalarFormatter(useOffset=False)
+    f.set_scientific(False)
+    axis.set_major_formatter(f)
 
 
 def _ax3d(ax: Any, figsize=(6, 5.5)) -> Any:
@@ -244,7 +272,7 @@ def plot_workspace_sections(model: Any, z_values: Sequence[float], half: float =
 
 
 def plot_eigen_maps(emap: Mapping[str, Any], axes: Any = None, units: str = "N/m",
-                    scale: Sequence[float] = (1e2, 1e8), levels: int = 15) -> Any:
+                    scale: Sequence[float] = (1.0, 1e8), levels: int = 15) -> Any:
     """Maps of the minimum and maximum eigenvalue over a section (Fig. 7).
 
     Parameters
@@ -265,7 +293,8 @@ def plot_eigen_maps(emap: Mapping[str, Any], axes: Any = None, units: str = "N/m
             continue
         cs = ax.contourf(emap["X"] * mm, emap["Y"] * mm, V, levels=levels, cmap="viridis")
         ax.contour(emap["X"] * mm, emap["Y"] * mm, V, levels=cs.levels, colors="k", linewidths=0.3)
-        ax.figure.colorbar(cs, ax=ax, label=f"{name} eigenvalue ($\\times${s:.0e})")
+        cb = ax.figure.colorbar(cs, ax=ax, label=eigenvalue_label(name, s))
+        plain_ticks(cb.ax.yaxis)
         ax.set_aspect("equal")
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm)")
@@ -274,7 +303,8 @@ def plot_eigen_maps(emap: Mapping[str, Any], axes: Any = None, units: str = "N/m
 
 
 def plot_sweeps(sweeps: Mapping[str, tuple[np.ndarray, np.ndarray]], design: Mapping[str, float],
-                axes: Any = None, labels: Mapping[str, str] | None = None, scale: Sequence[float] = (1e2, 1e8)) -> Any:
+                axes: Any = None, labels: Mapping[str, str] | None = None,
+                scale: Sequence[float] = (1.0, 1e8)) -> Any:
     """Global minimum and maximum stiffness versus design parameters (Fig. 8).
 
     Parameters
@@ -299,10 +329,12 @@ def plot_sweeps(sweeps: Mapping[str, tuple[np.ndarray, np.ndarray]], design: Map
         x = np.degrees(vals) if angle else np.asarray(vals) * 1e3
         xd = np.degrees(design[name]) if angle else design[name] * 1e3
         l1, = ax.plot(x, E[:, 0] / scale[0], "-", color="tab:blue", label="global min")
-        ax.set_ylabel(f"min eigenvalue ($\\times${scale[0]:.0e})", color="tab:blue")
+        ax.set_ylabel(eigenvalue_label("global minimum", scale[0]), color="tab:blue")
+        plain_ticks(ax.yaxis)
         ax2 = ax.twinx()
         l2, = ax2.plot(x, E[:, 1] / scale[1], "--", color="tab:red", label="global max")
-        ax2.set_ylabel(f"max eigenvalue ($\\times${scale[1]:.0e})", color="tab:red")
+        ax2.set_ylabel(eigenvalue_label("global maximum", scale[1]), color="tab:red")
+        plain_ticks(ax2.yaxis)
         j = int(np.argmin(np.abs(x - xd)))
         ax.plot(x[j], E[j, 0] / scale[0], "o", color="tab:blue", mfc="w", ms=7)
         ax2.plot(x[j], E[j, 1] / scale[1], "s", color="tab:red", mfc="w", ms=7)

@@ -18,6 +18,7 @@ from .. import display
 from ..errors import StiffkitError
 from ..indices import eigen_map, global_extremes
 from ..player import Control, Panel
+from ..plotting.puu import eigenvalue_label, plain_ticks
 from ..puu import PUU3
 from ._base import static_figure
 
@@ -43,7 +44,7 @@ CONTROLS = (
             frames=(-0.1, -0.05, 0.0, 0.05, 0.1)),
 )
 FIGSIZE = (9.0, 3.9)
-_SCALE = (1e2, 1e8)
+_SCALE = (1.0, 1e8)
 _HALF = 0.15
 
 
@@ -95,8 +96,9 @@ def _view(n: int):
         images = []
         for ax, name, s in zip(axes, ("minimum", "maximum"), _SCALE):
             im = ax.imshow(blank.T, origin="lower", extent=ext, cmap="viridis", interpolation="nearest")
-            cb = fig.colorbar(im, ax=ax, label=f"{name} eigenvalue (×{s:.0e})")
+            cb = fig.colorbar(im, ax=ax, label=eigenvalue_label(name, s))
             cb.locator = MaxNLocator(5)
+            plain_ticks(cb.ax.yaxis)                 # the label carries the scale: no offset text
             ax.set_xlabel("x (mm)")
             ax.set_ylabel("y (mm)")
             ax.set_xticks([-100, 0, 100])            # few tick labels: text is most of a redraw
