@@ -92,9 +92,44 @@ def _own_process() -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``stiffkit`` console script; returns the exit status."""
+    """Entry point of the ``stiffkit`` console script; returns the exit status.
+
+    Called without ``argv`` (the command itself) a finished report ends the
+    process at once (:func:`_leave`); with an argument list it returns.
+    """
     if argv is None:
         _own_process()
+        status = _main(argv)
+        if status == 0 and _REPORTED:
+            _leave(status)
+        return status
+    return _main(argv)
+
+
+#: set when a report was written: what is left to do is to exit
+_REPORTED: list = []
+
+
+def _leave(status: int) -> None:
+    """End the command's process after a report: flush, then ``os._exit``.
+
+    The report is written (renamed into place) and the kernel is shut down
+    and waited for (``execute.run``); what the interpreter would still do is
+    tear down the modules of the Jupyter client, zmq and matplotlib, 0.05-0.1 s
+    of every report.  Exit handlers are skipped: nothing of the command's
+    needs them any more (the kernel's connection file is removed at its
+    shutdown).
+    """
+    import os
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except Exception:           # noqa: BLE001 -- a closed stream: nothing to flush
+            pass
+    os._exit(status)
+
+
+def _main(argv: Sequence[str] | None) -> int:
     args = _parser().parse_args(argv)
     if args.command is None:
         _parser().print_help(sys.stderr)
@@ -149,6 +184,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     n = len(res["warnings"])
     _say(f"wrote {res['html']}: {summary_line(res['results'])}, {n} warning{'s' if n != 1 else ''} "
          f"({time.perf_counter() - t0:.1f} s; notebook {res['ipynb'].name})")
+    _REPORTED.append(res["html"])
     return 0
 
 
