@@ -9,7 +9,8 @@ update (compute, draw, encode the PNG sent to the front end), and the
 median CPU time of a step (all threads of this process; a check on how much
 of the wall time is other processes' load).  The 3-PUU map panel is timed with its
 per-design cache cleared before every step, i.e. with the global indices
-recomputed over the full 51^3 usable cube each time.
+recomputed over the full 51^3 usable cube each time, and the load panel with its caches
+cleared (every step solves its equilibrium from zero load, also past a limit load already found).
 
 Then each panel's player is rendered (``Panel.player``) and the frames' bytes
 summed per chapter page (budget: 3 MB per page).  Run::
@@ -41,6 +42,14 @@ def _front_panel():
     return front_panel(load_chapter9()["front"])
 
 
+def _clear_loaded():
+    """Chapter 10's caches (the unloaded mechanism per case and drive, the limit loads found per ray):
+    cleared before each timed step, so every step solves its equilibrium from scratch."""
+    from stiffkit.widgets import loaded
+    loaded._unloaded.cache_clear()
+    loaded._LIMITS.clear()
+
+
 def panels():
     from stiffkit.widgets import fea, loaded, planar, puu, redundancy, report, screws, spatial, springs
     return [
@@ -54,7 +63,7 @@ def panels():
         ("08", "report.section_panel",
          lambda: report.section_panel(str(ROOT / "examples" / "fig5-nagai-liu.yaml")), None),
         ("09", "design.front_panel", _front_panel, None),
-        ("10", "loaded.load_panel", loaded.load_panel, None),
+        ("10", "loaded.load_panel", loaded.load_panel, _clear_loaded),
     ]
 
 
@@ -113,11 +122,12 @@ def main():
         return
     print()
     print(f"{'ch':3s} {'panel':24s} {'mode':>14s} {'frames':>6s} {'frame kB':>9s} {'html kB':>8s} {'build s':>8s}")
-    pages = {}
+    pages, render = {}, {}
     for ch, name, panel in rows:
         t0 = time.perf_counter()
         html = panel.player()
         dt = time.perf_counter() - t0
+        render[ch] = render.get(ch, 0.0) + dt
         grid = frame_grid(panel.controls, panel.grid_limit)
         frames = sum(len(m) for m in re.findall(r'"data:image/[a-z]+;base64,[^"]*"', html))
         pages[ch] = pages.get(ch, 0) + frames
@@ -126,6 +136,9 @@ def main():
     print()
     print("frames per chapter page (budget 3000 kB): "
           + ", ".join(f"{ch}: {b / 1e3:.0f} kB" for ch, b in sorted(pages.items())))
+    print("player render time per chapter (compute + draw + encode every frame): "
+          + ", ".join(f"{ch}: {t:.1f} s" for ch, t in sorted(render.items()))
+          + f"; total {sum(render.values()):.1f} s")
 
 
 if __name__ == "__main__":

@@ -5,7 +5,7 @@ link split into corotational Euler-Bernoulli beam elements (Crisfield 1991, vol.
 motion of each element exact, its deformation relative to its chord linear), rigid links and the plate
 as rigid bodies, joints as exact position constraints with a rotational spring (``0`` passive, ``inf``
 welded). The functions here give the energy's gradient and Hessian and the constraints at a
-displacement ``u`` (:func:`_system`); :mod:`stiffkit.loaded` solves for the equilibrium on them and
+displacement ``u`` (``_system``); :mod:`stiffkit.loaded` solves for the equilibrium on them and
 condenses the tangent stiffness. ``stiffkit.loaded.Model`` and ``stiffkit.loaded.build`` are these.
 """
 from __future__ import annotations

@@ -18,7 +18,7 @@ mechanisms :class:`stiffkit.planar.Mechanism` describes, with no new description
 * ``preload`` gives joint springs a rest-angle offset (an actuator commanded away from where the
   mechanism lets it sit: the internal forces of chapter 4's integral position control).
 
-The model (the discretisation and its energy) is :mod:`stiffkit.corotational`; this module solves on it.
+The model (the discretisation and its energy) is ``stiffkit.corotational``; this module solves on it.
 :func:`equilibrium` finds the deformed state by Newton's method on the stationarity conditions of the
 total potential energy with Lagrange multipliers for the constraints, under load steps;
 :func:`tangent_stiffness` is the Hessian of the energy condensed onto the plate pose ``(x, y, θ)`` at that

@@ -86,7 +86,7 @@ def load_state(force: float, direction: float, case: str = "I", drive: float = 2
 
     The unloaded mechanism and its stiffness are computed once per (case, drive); a force at or past a
     limit load already found on the same ray (case, drive, direction) is reported past it without a new
-    solve (see :func:`_beyond_known_limit`).
+    solve (see ``_beyond_known_limit``).
 
     Returns
     -------
