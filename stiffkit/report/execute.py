@@ -11,13 +11,16 @@ fills the template (:mod:`.template`), executes it in that kernel, and
 writes ``REPORT.html`` and ``REPORT.ipynb`` with ``output.write_all``: both
 or neither, no temporary file left.
 
-Where the time of a report goes (2-core machine, warm, a planar example): the
-kernel's start-up and imports, about 2 s of CPU (ipykernel 0.5 s; numpy,
-sympy and scipy through the engines and matplotlib 1.5 s; numba for the
-3-PUU 0.7 s), then the cells, mostly the figures (0.3-0.6 s each); the
-command's own work (validation, the model check, the notebook, the page)
-runs on the other core while the kernel boots.  ``benchmarks/bench_report.py``
-prints the figures.
+Where the time of a report goes (2-core machine, warm, wheel installed in a
+fresh venv; ``benchmarks/bench_report.py`` prints the figures): the command
+starts the kernel 0.2 s in (its own imports, jupyter_client's); the kernel
+boots in about 0.8 s (ipykernel 0.3 s, its set-up 0.2 s, the preloaded
+modules 0.3-0.6 s) while the command validates, checks the model and builds
+the notebook on the other core; then the cells, 1-2.3 s, mostly the figures
+(0.3-0.6 s each: matplotlib draws each twice, once to crop it) and for the
+3-PUU the usable workspace (0.6 s, numpy); then 0.1 s for the page, the
+kernel's shutdown beside it, and the exit.  Measured and dropped: merging
+cells (2 ms per cell of round trip), a throw-away figure in the preload.
 """
 from __future__ import annotations
 
