@@ -94,7 +94,7 @@ def load_state(force: float, direction: float, case: str = "I", drive: float = 2
         ``mechanism``, ``wrench`` (N), ``K0`` (unloaded stiffness), ``KT`` (tangent stiffness, or None past
         the limit), ``equilibrium`` (or None), ``change`` (relative change of the translational block,
         spectral norm), ``error`` (the message past the limit, else None), ``model`` (the discretised
-        mechanism, :class:`stiffkit.loaded.Model`).
+        mechanism, :class:`stiffkit.corotational.Model`).
     """
     mech, K0, model = _unloaded(str(case), float(drive))
     w = load_wrench(force, direction)
