@@ -28,3 +28,22 @@ def test_numpy_path_gives_the_indices_of_the_package(monkeypatch):
 def test_summary_line_of_a_singular_mechanism():
     res = {"kind": "planar", "conditioning": {"k_min": None}, "eigen": {"free_motions": [[0.0, 0.0, -1.0]]}}
     assert analysis.summary_line(res) == "K singular: free motion along (0.00, 0.00, -1.00)"
+
+
+def test_workspace_in_two_threads_gives_the_numbers_of_one(monkeypatch):
+    """The numpy path walks the cube two slices at a time; one at a time (one core) gives the same numbers."""
+    import os
+    from stiffkit.puu import PUU3
+    model = PUU3()
+    seen = []
+
+    def progress(it, total, desc):
+        for x in it:
+            seen.append(desc)
+            yield x
+    two = analysis.global_indices(model, 0.06, 0.005, "K", progress, "numpy")
+    assert len(seen) == 13                       # every slice passed the progress bar, in order
+    monkeypatch.setattr(os, "cpu_count", lambda: 1)
+    one = analysis.global_indices(model, 0.06, 0.005, "K", None, "numpy")
+    assert two == one
+    assert two["reachable"] > 0 and two["min"] < two["max"]
