@@ -48,7 +48,7 @@ from threadpoolctl import ThreadpoolController
 from .corotational import Model, _beams, _joints, _preload_vector, _system, build
 from .errors import ConvergenceError, InvalidParameterError, LimitLoadError, SingularStiffnessError
 
-__all__ = ["Model", "Equilibrium", "build", "equilibrium", "tangent_stiffness", "limit_load_factor"]
+__all__ = ["Equilibrium", "equilibrium", "tangent_stiffness", "limit_load_factor"]  # Model, build: stiffkit.corotational (importable here)
 
 _BLAS = ThreadpoolController()
 
