@@ -95,7 +95,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``stiffkit`` console script; returns the exit status.
 
     Called without ``argv`` (the command itself) a finished report ends the
-    process at once (:func:`_leave`); with an argument list it returns.
+    process at once (``_leave``); with an argument list it returns.
     """
     if argv is None:
         _own_process()

@@ -1,4 +1,4 @@
-"""What the report notebook shows: plain-HTML tables (no MathJax), progress; the figures from :mod:`.figures`.
+"""What the report notebook shows: plain-HTML tables (no MathJax), progress; the figures from ``report.figures``.
 
 The tables are HTML strings (every user-supplied text escaped) wrapped in
 ``IPython.display.HTML`` by :func:`show`, each in a horizontal scroll box;
@@ -7,7 +7,7 @@ Number formatting and the matrices come from :mod:`stiffkit.display` (the
 one helper of the book and the reports: ``0`` for an exact zero, never
 ``-0``; ``≈ 0`` for round-off with its value in the tooltip); this module
 adds what only a report shows (warnings, the input as given, internal loads).
-The figures are :mod:`.figures`' (``draw_*``, importable from here as well).
+The figures are ``stiffkit.report.figures``' (``draw_*``, importable from here as well).
 """
 from __future__ import annotations
 

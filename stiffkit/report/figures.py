@@ -3,7 +3,7 @@
 Each ``draw_*`` makes one matplotlib figure (the notebook's inline backend
 shows it; the cell ends with ``plt.show()``) from the model and the numbers of
 :mod:`.analysis`; the drawing itself is :mod:`stiffkit.plotting`'s.  The
-figures have fixed layouts (:data:`_PLANAR_AXES` and the others) instead of
+figures have fixed layouts (``_PLANAR_AXES`` and the others) instead of
 matplotlib's constrained layout.  The names are also importable from
 :mod:`.display`, the module the template's cells call them from (``rd``).
 """

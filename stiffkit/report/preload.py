@@ -16,7 +16,7 @@ Nothing here computes a result or changes a setting the notebook sees: the
 modules are imported, not called, and the one name bound in the kernel's
 namespace (``exec_lines`` runs there) is deleted again.  The one exception
 changes no number: a 3-PUU kernel whose numba cache is empty is started
-without numba, as the command itself runs (:func:`_without_uncached_numba`).  A report executed
+without numba, as the command itself runs (``_without_uncached_numba``).  A report executed
 without the preload (a kernel started by hand, the retry after a stall)
 shows the same numbers and figures.
 
