@@ -15,6 +15,33 @@ with ``--lock /tmp/stiffkit-nb.lock`` (the lock around each report only, its wai
 ``--source DIR`` times the package of another checkout (``git archive COMMIT | tar -x -C DIR``) in this
 venv, to compare before and after a change.
 The figures depend on the load of the machine: the load average is printed with them.
+
+Measured (2-core machine, fresh venv from the wheel, warm median of the runs after the first; s):
+
+=====================  ==========  =====================  ======================================
+example                before (a)  after (b): run 1, 2    interleaved, before -> after (c)
+=====================  ==========  =====================  ======================================
+fig5-nagai-liu         2.39        2.07, 2.43             2.74 -> 2.00,  2.61 -> 1.96
+spatial-three-rods     2.47        2.28, 2.18             2.67 -> 2.15,  3.27 -> 2.85
+fig5-loaded            2.62        2.27, 2.57             2.89 -> 2.50,  2.87 -> 2.44
+puu3-loaded            3.17        2.96, 2.95             3.45 -> 2.70,  3.88 -> 3.13
+puu3-default           4.04        3.19, 4.01             4.08 -> 3.38,  4.68 -> 3.42
+first after install    2.3-3.9     2.3-3.6, 2.0-4.1
+``--check``            0.15-0.36   0.17-0.54              (unlocked, beside the other lanes)
+=====================  ==========  =====================  ======================================
+
+(a) session 4, ``--fresh``, a quiet machine.  (b) 2026-12-23, ``--fresh --lock /tmp/stiffkit-nb.lock
+--runs 4``, load average 1.0-1.6 (other lanes busy between the locked reports: the spread of two runs
+of the same code is 0.1-0.8 s); run 1 before, run 2 after the two-thread workspace of the 3-PUU (its
+cells alone: 0.47 -> 0.27 s).  (c) the same day, one fresh venv, the package of the session's first
+commit and of its last in turn (5, then 4 pairs per example; two windows of different load): the
+change shows in the ratio, 0.73-0.87.
+Where the time went (the cells' execution times are in every REPORT.ipynb): the kernel's first reply
+(0.2 s of jupyter_client's IOPub flush), the teardown of the command's interpreter (0.05-0.2 s),
+constrained layout (0.05-0.25 s per figure), scipy in a report without a load block (0.25 s), numba in a
+3-PUU kernel with an empty cache (0.2 s), the kill wait (0.1 s poll) -- all gone; left: ipykernel's
+start (0.5 s), matplotlib and the engines (0.3-0.6 s), the figures (0.3-0.6 s each, drawn twice by the
+inline backend to crop them), the 3-PUU workspace (0.3 s) and scipy.linalg for the eigenscrews (0.25 s).
 """
 from __future__ import annotations
 
