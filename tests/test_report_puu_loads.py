@@ -7,6 +7,7 @@ the model they come from.  The end-to-end check through an executed report is in
 """
 from __future__ import annotations
 
+import math
 import re
 
 import numpy as np
@@ -223,3 +224,14 @@ def test_report_shows_the_bending_stress_of_the_legs():
     assert "outer fibre of the round leg, d = 16 mm" in html and "no outer fibre" not in html
     assert f"{rd.fmt(g['bending_stress'] / 1e6, 'MPa')}" in html
     assert rd.fmt(0.016, "m") in rd.puu_parameters_html(d)
+
+
+def test_leg_caption_calls_the_rounded_bar_a_solid_bar_and_a_real_tube_a_tube():
+    # Li & Xu's A = 2.01e-4 m^2 is a 16 mm bar to three digits: the 0.28 mm "inside" is rounding, not a tube
+    from stiffkit.report.display import _leg_stress_note
+    rounded = _leg_stress_note({"section": round_leg_section(0.016, 2.01e-4)})
+    assert "a solid round bar: A is πd²/4 to 0.03 %" in rounded and "tube" not in rounded
+    exact = _leg_stress_note({"section": round_leg_section(0.016, math.pi * 0.016 ** 2 / 4)})
+    assert "(a solid round bar)" in exact
+    tube = _leg_stress_note({"section": round_leg_section(0.016, 1.0e-4)})
+    assert "a tube of area A, inner diameter 11.3" in tube

@@ -345,10 +345,16 @@ def _leg_stress_note(case: dict) -> str:
     if sec is None:
         return ("no bending stress: the model gives the leg section by A and I<sub>p</sub>, no outer fibre; "
                 "give <code>parameters.leg_diameter</code> for it")
-    tube = (f"a tube of inner diameter {fmt(sec['inner_diameter'] * 1e3, 'mm')}" if sec["inner_diameter"] > 0
-            else "a solid bar")
+    d, di = sec["diameter"], sec["inner_diameter"]
+    if di ** 4 < 1e-3 * d ** 4:
+        # an inner diameter this small is the rounding of the data's A (Li & Xu's 2.01e-4 m² is a 16 mm bar to
+        # three digits: 0.28 mm "inside"): the leg is a solid bar, and I differs from the bar's by < 0.1 %
+        tube = (f"a solid round bar: A is πd²/4 to {_sd.fmt_html((di / d) ** 2 * 100, 1)} %" if di > 0
+                else "a solid round bar")
+    else:
+        tube = f"a tube of area A, inner diameter {fmt(di * 1e3, 'mm')}"
     return (f"bending stress M<sub>b</sub> (d/2) / I at the outer fibre of the round leg, d = "
-            f"{fmt(sec['diameter'] * 1e3, 'mm')} ({tube} of area A), I = {fmt(sec['I'], 'm⁴')}")
+            f"{fmt(d * 1e3, 'mm')} ({tube}), I = {fmt(sec['I'], 'm⁴')}")
 
 
 def _percent(x: float | None, sign: bool = True) -> str:

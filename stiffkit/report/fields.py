@@ -173,6 +173,13 @@ def _close(key: str, allowed: tuple[str, ...]) -> str:
 
 
 def sequence(path: str, value: Any, length: int | None = None, *, min_length: int = 0) -> list:
+    """``value`` as a list, of exactly ``length`` entries (if given) and at least ``min_length``.
+
+    >>> sequence("points", [1, 2], 3)
+    Traceback (most recent call last):
+    ...
+    stiffkit.report.schema.DescriptionError: points: must hold 3 entries, not 2 ([1, 2])
+    """
     if not isinstance(value, list):
         raise DescriptionError(path, f"must be a list, not {_typename(value)} {_show(value)}")
     if length is not None and len(value) != length:
@@ -183,23 +190,27 @@ def sequence(path: str, value: Any, length: int | None = None, *, min_length: in
 
 
 def vector(path: str, value: Any, n: int, kind: str) -> list[float]:
+    """A list of ``n`` quantities of dimension ``kind`` (:func:`quantity` on each), in SI units."""
     sequence(path, value, n)
     return [quantity(_join(path, i), v, kind) for i, v in enumerate(value)]
 
 
 def text(path: str, value: Any) -> str:
+    """``value``, which must be a string."""
     if not isinstance(value, str):
         raise DescriptionError(path, f"must be a string, not {_typename(value)} {_show(value)}")
     return value
 
 
 def choice(path: str, value: Any, options: tuple[str, ...]) -> str:
+    """``value``, which must be one of the strings ``options``."""
     if not isinstance(value, str) or value not in options:
         raise DescriptionError(path, f"must be one of {', '.join(options)} (got {_show(value)})")
     return value
 
 
 def integer(path: str, value: Any, low: int, high: int) -> int:
+    """``value``, a whole number from ``low`` to ``high`` (``True``/``False`` are not numbers here)."""
     if isinstance(value, bool) or not isinstance(value, int):
         raise DescriptionError(path, f"must be a whole number, not {_typename(value)} {_show(value)}")
     if not low <= value <= high:
