@@ -14,6 +14,11 @@ import numpy as np
 
 from ..errors import InvalidParameterError
 
+# subscript and superscript digits for labels: plain text, no mathtext (whose parser costs a process
+# about 0.2 s to build the first time a figure uses it: a report's first figure)
+_SUB = "₀₁₂₃₄₅₆₇₈₉"
+_SUP = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
 __all__ = ["draw_machine", "machine_geometry", "machine_view", "eigenvalue_label", "plot_workspace_3d", "plot_workspace_sections", "plot_eigen_maps",
            "plot_sweeps", "plot_trajectory", "plot_displacements"]
 
@@ -27,14 +32,14 @@ def eigenvalue_label(name: str, scale: float = 1.0) -> str:
     entries), in multiples of the power of ten, never as a formatter's offset text.
 
     >>> eigenvalue_label("maximum", 1e8)
-    'maximum eigenvalue of K ($10^{8}$, SI units)'
+    'maximum eigenvalue of K (10⁸ SI units)'
     >>> eigenvalue_label("minimum")
     'minimum eigenvalue of K (SI units)'
     """
     k = round(math.log10(scale))
     if scale <= 0 or not math.isclose(scale, 10.0 ** k):
         raise InvalidParameterError("scale", scale, "must be a power of ten")
-    return f"{name} eigenvalue of K (SI units)" if k == 0 else f"{name} eigenvalue of K ($10^{{{k}}}$, SI units)"
+    return f"{name} eigenvalue of K (SI units)" if k == 0 else f"{name} eigenvalue of K (10{str(k).translate(_SUP)} SI units)"
 
 
 def plain_ticks(axis: Any) -> None:
@@ -74,14 +79,14 @@ def draw_machine(model: Any, p: Any | None = None, ax: Any = None, title: str | 
     ax = _ax3d(ax)
     g = machine_geometry(model, p)
     ax.plot(*g["circle"], color="0.6", lw=0.8)
-    ax.plot(*g["base"].T, color="0.3", lw=1.5, label="base $A_1A_2A_3$")
+    ax.plot(*g["base"].T, color="0.3", lw=1.5, label="base A₁A₂A₃")
     for i in range(3):
         c = _LEG_COLOURS[i]
         ax.plot(*g["rails"][i].T, color="0.45", lw=4, alpha=0.5, solid_capstyle="butt")
         ax.plot(*g["legs"][i].T, color=c, lw=2.5, label=g["leg_labels"][i])
         ax.scatter(*g["legs"][i][0], color=c, s=30, depthshade=False)
         ax.scatter(*g["legs"][i][1], color=c, s=18, depthshade=False)
-        ax.text(*g["A_labels"][i], f"$A_{i + 1}$", fontsize=8)
+        ax.text(*g["A_labels"][i], f"A{_SUB[i + 1]}", fontsize=8)
     ax.plot(*g["platform"].T, color="k", lw=1.8)
     ax.plot_trisurf(*g["plate"].T, color="0.8", alpha=0.5)
     ax.scatter(*g["P"], color="k", s=25, marker="x", depthshade=False)
@@ -121,7 +126,7 @@ def machine_geometry(model: Any, p: Any | None = None) -> dict:
     rails = np.array([[(A[i] - model.stroke * model.h[i]) * mm, (A[i] + model.stroke * model.h[i]) * mm]
                       for i in range(3)])
     # (rounded, + 0.0: a stroke that rounds to zero reads "0.0 mm", never "-0.0 mm")
-    labels = [f"leg {i + 1} ($d_{i + 1}$ = {round(d[i] * mm, 1) + 0.0:.1f} mm)" for i in range(3)]
+    labels = [f"leg {i + 1} (d{_SUB[i + 1]} = {round(d[i] * mm, 1) + 0.0:.1f} mm)" for i in range(3)]
     return dict(circle=np.array([model.a * np.cos(t) * mm, model.a * np.sin(t) * mm, 0 * t]),
                 base=np.vstack([A, A[:1]]) * mm, rails=rails,
                 legs=np.stack([L["C"] * mm, L["B"] * mm], axis=1), leg_labels=labels,
@@ -149,7 +154,7 @@ def machine_view(ax: Any, box_aspect: Sequence[float] | None = None) -> Any:
         artists are kept: no clearing). ``box_aspect`` replaces the machine's box aspect if given.
     """
     circle, = ax.plot([], [], [], color="0.6", lw=0.8)
-    base, = ax.plot([], [], [], color="0.3", lw=1.5, label="base $A_1A_2A_3$")
+    base, = ax.plot([], [], [], color="0.3", lw=1.5, label="base A₁A₂A₃")
     legs = []
     for i in range(3):
         c = _LEG_COLOURS[i]
@@ -157,7 +162,7 @@ def machine_view(ax: Any, box_aspect: Sequence[float] | None = None) -> Any:
                      ax.plot([], [], [], color=c, lw=2.5, label=f"leg {i + 1}")[0],
                      ax.plot([], [], [], "o", color=c, ms=30 ** 0.5, mew=1.5, ls="none")[0],   # scatter s=30
                      ax.plot([], [], [], "o", color=c, ms=18 ** 0.5, mew=1.5, ls="none")[0],   # s=18
-                     ax.text(0.0, 0.0, 0.0, f"$A_{i + 1}$", fontsize=8)))
+                     ax.text(0.0, 0.0, 0.0, f"A{_SUB[i + 1]}", fontsize=8)))
     platform, = ax.plot([], [], [], color="k", lw=1.8)
     plate = [None]
     p_mark, = ax.plot([], [], [], "x", color="k", ms=5.0, mew=1.5, ls="none")                  # s=25

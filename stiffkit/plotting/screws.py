@@ -13,6 +13,7 @@ from matplotlib.lines import Line2D
 
 from ..checks import check_array, check_positive
 from ..errors import InvalidParameterError
+from .puu import _SUB  # subscript digits (plain text, no mathtext)
 from ..screws import Eigenscrews, centre_of_stiffness, eigenscrews
 
 __all__ = ["helix", "screw_spring_geometry", "draw_screw_springs", "draw_centre_section", "SPRING_COLOURS"]
@@ -102,7 +103,7 @@ def screw_spring_geometry(screws: Eigenscrews | Any, origin: Any = (0.0, 0.0, 0.
         glyphs.append(glyph)
         pts += [line, glyph]
         hand = "right" if h > 0 else "left"
-        labels.append(f"$s_{i + 1}$: k = {k:.4g} N/m, h = {1e3 * h:+.3g} mm ({hand})")
+        labels.append(f"s{_SUB[i + 1]}: k = {k:.4g} N/m, h = {1e3 * h:+.3g} mm ({hand})")
     c = None
     if centre:
         c = centre_of_stiffness(es.stiffness()) + o
