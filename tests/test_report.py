@@ -443,3 +443,18 @@ def test_report_page_shows_the_puu3_loaded_case(puu):
         assert text in page, text
     assert "beam elements per flexible link" not in page
     assert "Traceback" not in page and "array(" not in page
+
+
+def test_the_handed_over_analysis_leaves_no_file(tmp_path, monkeypatch):
+    # the command computes the analysis while the kernel boots and hands it over in a private temporary
+    # folder (stiffkit.report.handover): gone when the command returns, and the numbers are the package's
+    import tempfile
+    private = tmp_path / "tmp"
+    private.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(private))
+    out, res = _run(tmp_path, "fig5", (EXAMPLES / "fig5-nagai-liu.yaml").read_text())
+    assert list(private.iterdir()) == []
+    from stiffkit.report import analysis, build, schema
+    desc, _, _ = schema.read_description(tmp_path / "fig5.yaml")
+    direct = analysis.planar.__wrapped__(build.build(desc), desc)
+    assert np.allclose(np.array(res["stiffness"], float), np.array(direct["stiffness"], float), rtol=1e-12)

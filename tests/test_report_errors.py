@@ -168,7 +168,7 @@ def test_failed_notebook_leaves_nothing(tmp_path, monkeypatch, capsys):
     def boom(nb, cwd, timeout=900, progress=None, km=None):
         raise execute.ReportError("the report notebook failed: RuntimeError: boom")
     monkeypatch.setattr(execute, "execute", boom)
-    monkeypatch.setattr(execute, "start_kernel", lambda cwd, kind="", load=False: None)
+    monkeypatch.setattr(execute, "start_kernel", lambda cwd, kind="", load=False, handover=None: None)
     src = tmp_path / "m.yaml"
     src.write_text(FIG5)
     assert main(["report", str(src), "-o", str(tmp_path / "r.html")]) == 1

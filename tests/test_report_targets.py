@@ -121,7 +121,7 @@ def test_unwritable_directory_for_real(src, tmp_path, capsys):
 # ----------------------------------------------------------------------------- failures after the check
 def _fake_execution(monkeypatch):
     """Replace the kernel by a stand-in that 'executes' the notebook: a results output, no kernel."""
-    def start_kernel(cwd, kind="", load=False):
+    def start_kernel(cwd, kind="", load=False, handover=None):
         return None
 
     def fake_execute(nb, cwd, timeout=900, progress=None, km=None):
@@ -183,7 +183,7 @@ def test_write_all_replaces_a_read_only_file_when_forced(tmp_path):
 
 
 def test_dead_kernel_leaves_nothing(src, tmp_path, capsys, monkeypatch):
-    def start_kernel(cwd, kind="", load=False):
+    def start_kernel(cwd, kind="", load=False, handover=None):
         return None
 
     def dead(nb, cwd, timeout=900, progress=None, km=None):

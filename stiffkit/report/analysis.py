@@ -19,6 +19,7 @@ import numpy as np
 
 from .. import assembly
 from ..errors import InvalidParameterError, SingularStiffnessError
+from .handover import handed_over
 
 __all__ = ["eigen", "deflections", "planar",
            "spatial", "puu3", "global_indices", "jsonable", "eigenscrew_rows", "conditioning", "summary_line",
@@ -132,6 +133,7 @@ def _internal(mech: Any, desc: dict, defl: list[dict]) -> list[dict]:
     return internal_loads(mech, desc, defl)
 
 
+@handed_over("planar")
 def planar(mech: Any, desc: dict) -> dict:
     """Stiffness, compliance, eigen-analysis, compliance ellipse and deflections of a planar mechanism.
 
@@ -341,6 +343,7 @@ def eigenscrew_rows(K: Any) -> dict | None:
             "point": es.point.tolist()}
 
 
+@handed_over("spatial")
 def spatial(mech: Any, desc: dict) -> dict:
     """Stiffness, compliance, eigen-analysis, eigenscrew springs and deflections of a spatial mechanism."""
     K = np.asarray(mech.stiffness(), float)
@@ -434,6 +437,7 @@ def global_indices(model: Any, edge: float, step: float, variant: str = "K",
             "reachable": count, "min": lo if count else None, "max": hi if count else None}
 
 
+@handed_over("puu3")
 def puu3(model: Any, desc: dict, progress: Any = None) -> dict:
     """Per pose: K, compliance, eigen-analysis, eigenscrews, deflections, leg loads; the maps and global indices.
 

@@ -7,7 +7,10 @@ that runs this code (``sys.executable``, whatever kernelspecs are installed),
 which imports the report's modules while it boots (:mod:`.preload`), builds
 and evaluates the model once meanwhile (:func:`.build.check_model`) so that
 bad input fails before anything is executed (the kernel is then killed),
-fills the template (:mod:`.template`), executes it in that kernel, and
+fills the template (:mod:`.template`), computes the report's analysis and
+hands it to the kernel (:mod:`.handover`: the notebook's analysis cell then
+returns it instead of computing it again; a re-run computes it), executes
+the notebook in that kernel, and
 writes ``REPORT.html`` and ``REPORT.ipynb`` with ``output.write_all``: both
 or neither, no temporary file left.
 
@@ -16,10 +19,11 @@ fresh venv; ``benchmarks/bench_report.py`` prints the figures): the command
 starts the kernel 0.2 s in (its own imports, jupyter_client's); the kernel
 boots in about 0.8 s (ipykernel 0.3 s, its set-up 0.2 s, the preloaded
 modules 0.3-0.6 s) while the command validates, checks the model and builds
-the notebook on the other core; then the cells, 1-2.3 s, mostly the figures
-(0.3-0.6 s each: matplotlib draws each twice, once to crop it) and for the
-3-PUU the usable workspace (0.6 s, numpy); then 0.1 s for the page, the
-kernel's shutdown beside it, and the exit.  Measured and dropped: merging
+the notebook on the other core, and computes the analysis there (for the
+3-PUU the usable workspace, 0.3-0.5 s with numpy: handed over, no longer on
+the kernel's path); then the cells, 1-1.5 s, mostly the figures (0.3-0.6 s
+each: matplotlib draws each twice, once to crop it); then 0.1 s for the page,
+the kernel's shutdown beside it, and the exit.  Measured and dropped: merging
 cells (2 ms per cell of round trip), a throw-away figure in the preload.
 """
 from __future__ import annotations
@@ -35,6 +39,7 @@ from pathlib import Path
 from typing import Any
 
 from .output import OutputError, check_target, sibling_notebook, write_all
+from .handover import ENV as HANDOVER_ENV
 from .preload import exec_line
 from .schema import DescriptionError, read_description
 
@@ -186,7 +191,7 @@ def _client(nb: Any, cwd: str, timeout: int, bar_factory: Any, km: Any = None):
                    resources={"metadata": {"path": cwd}})
 
 
-def start_kernel(cwd: str, kind: str = "", load: bool = False):
+def start_kernel(cwd: str, kind: str = "", load: bool = False, handover: str | None = None):
     """Start a kernel of ``sys.executable`` in ``cwd`` (it boots while the caller goes on).
 
     With ``kind`` (``planar``, ``spatial``, ``puu3``) the kernel imports the
@@ -197,6 +202,9 @@ def start_kernel(cwd: str, kind: str = "", load: bool = False):
     (nbclient's): a second connection that sends a request and goes away is a
     known way to leave a kernel idle with its client waiting (ipykernel issue
     1554).
+
+    ``handover``: the path of the file where the command will put the analysis it computes meanwhile
+    (:mod:`.handover`), given to the kernel in its environment.
 
     Returns
     -------
@@ -209,7 +217,11 @@ def start_kernel(cwd: str, kind: str = "", load: bool = False):
     # no IPython history: the report's cells do not belong in the user's ~/.ipython (and no sqlite at start-up)
     extra.append("--HistoryManager.enabled=False")
     # the kernel's own stderr (its start-up warnings) is not the user's business
-    km.start_kernel(cwd=cwd, stderr=subprocess.DEVNULL, extra_arguments=extra)
+    env = dict(os.environ)
+    env.pop(HANDOVER_ENV, None)
+    if handover:
+        env[HANDOVER_ENV] = handover
+    km.start_kernel(cwd=cwd, stderr=subprocess.DEVNULL, extra_arguments=extra, env=env)
     return km
 
 
@@ -333,9 +345,21 @@ def _run(description, output, *, progress, timeout, force) -> dict:
     check_target(out, force)
     desc, text, sha = read_description(src)   # bad syntax, keys, units fail here: no kernel started
     cwd = str(out.parent.resolve())
-    # the kernel boots and imports (.preload) on the other core while the model is checked here; a
-    # model the engines refuse kills it before it has loaded anything
-    km = start_kernel(cwd, desc["kind"], load=desc.get("load") is not None)
+    import shutil
+    import tempfile
+    private = tempfile.mkdtemp(prefix="stiffkit-report-")     # mode 0700; removed before returning
+    try:
+        return _run_with(src, out, desc, text, sha, cwd, os.path.join(private, "analysis.pickle"),
+                         progress=progress, timeout=timeout)
+    finally:
+        shutil.rmtree(private, ignore_errors=True)
+
+
+def _run_with(src, out, desc, text, sha, cwd, handover, *, progress, timeout) -> dict:
+    # the kernel boots and imports (.preload) on the other core while the model is checked here and the
+    # analysis computed and handed over (.handover); a model the engines refuse kills it before it has
+    # loaded anything
+    km = start_kernel(cwd, desc["kind"], load=desc.get("load") is not None, handover=handover)
     try:
         from .build import check_model
         model = check_model(desc)
@@ -343,6 +367,7 @@ def _run(description, output, *, progress, timeout, force) -> dict:
         found = check(desc, model)
         from .template import parameters_source, template
         nb = inject(template(desc["kind"]), desc, src.name, sha, protocol=True, source_text=text)
+        _precompute(desc, model, handover, progress)
     except BaseException:
         _shutdown(km)
         raise
@@ -361,6 +386,32 @@ def _run(description, output, *, progress, timeout, force) -> dict:
     except OSError as exc:
         raise ReportError(f"writing {out} failed: {exc.strerror or exc}; nothing was written") from None
     return {"html": out, "ipynb": nb_path, "results": results, "description": desc, "warnings": found}
+
+
+def _precompute(desc: dict, model: Any, path: str, progress: Any = None) -> None:
+    """The report's analysis, computed here while the kernel boots, written to ``path`` for it (:mod:`.handover`).
+
+    ``progress``: the terminal bar's factory (:func:`run`), shown over the 3-PUU workspace's slices.  If
+    the analysis fails, nothing is written: the notebook's cell computes it and reports the error as it
+    would.
+    """
+    from . import analysis
+    from .handover import write
+    kind = desc["kind"]
+    extra = {}
+    if kind == "puu3" and progress is not None:
+        def over(iterable, total, desc):
+            bar = progress(total=total, desc=desc)
+            for x in iterable:
+                yield x
+                bar.update(1)
+            bar.close()
+        extra["progress"] = over
+    try:
+        result = getattr(analysis, kind).__wrapped__(model, desc, **extra)
+    except Exception:           # noqa: BLE001 -- the kernel computes it again and says what went wrong
+        return
+    write(path, kind, json.loads(json.dumps(desc)), result)
 
 
 def results_of(nb: Any) -> dict:

@@ -15,8 +15,8 @@ nbclient's ``kernel_info`` request once this is done.
 Nothing here computes a result or changes a setting the notebook sees: the
 modules are imported, not called, and the one name bound in the kernel's
 namespace (``exec_lines`` runs there) is deleted again.  The one exception
-changes no number: a 3-PUU kernel whose numba cache is empty is started
-without numba, as the command itself runs (``_without_uncached_numba``).  A report executed
+changes no number: a 3-PUU kernel is started without numba, as the command
+itself runs (``_without_numba``: the command computes the analysis, :mod:`.handover`).  A report executed
 without the preload (a kernel started by hand, the retry after a stall)
 shows the same numbers and figures.
 
@@ -39,11 +39,12 @@ MODULES = {
     "planar": ["stiffkit.planar", "stiffkit.plotting.planar", "stiffkit.report.internal"],
     "spatial": ["stiffkit.spatial", "stiffkit.plotting.spatial", "stiffkit.plotting.screws", "stiffkit.screws",
                 "scipy.linalg", "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
-    "puu3": ["stiffkit.puu.model", "stiffkit.puu.kernels", "stiffkit.indices", "stiffkit.plotting.puu",
-             "stiffkit.plotting.screws", "stiffkit.screws", "scipy.linalg", "stiffkit.report.internal",
-             "mpl_toolkits.mplot3d"],
+    "puu3": ["stiffkit.puu.model", "stiffkit.plotting.puu", "stiffkit.plotting.screws", "stiffkit.screws",
+             "scipy.linalg", "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
 }
-# (scipy.linalg: the eigenscrews, ``stiffkit.screws.eigenscrews``, which imports it on first use)
+# (scipy.linalg: the eigenscrews of the springs figure, ``stiffkit.screws.eigenscrews``, which imports it on
+# first use.  Not the workspace's modules, stiffkit.indices and the compiled kernels: the command computes
+# the analysis and hands it over, .handover)
 
 #: the modules of the loaded case (key ``load``), only when the description has one: ``stiffkit.loaded``
 #: imports scipy, which a planar report without it never needs
@@ -67,7 +68,7 @@ def warm(kind: str = "", load: bool = False) -> None:
     notebook cell that imports it.
     """
     if kind == "puu3":
-        _without_uncached_numba()
+        _without_numba()
     for name in MODULES[""] + MODULES.get(kind, []) + (LOAD_MODULES.get(kind, []) if load else []):
         try:
             importlib.import_module(name)
@@ -75,22 +76,16 @@ def warm(kind: str = "", load: bool = False) -> None:
             pass
 
 
-def _without_uncached_numba() -> None:
-    """Leave numba out of a 3-PUU report's kernel when its cache holds no compiled kernels.
+def _without_numba() -> None:
+    """Leave numba out of a 3-PUU report's kernel (0.2-0.3 s of its start-up, 0.5 s more to load its cache).
 
-    The report then computes with numpy anyway (:func:`.analysis.fast_path_ready`: compiling would
-    take longer than the numpy path), and importing numba costs 0.2-0.3 s of the kernel's start-up, so
-    the kernel does what the command's own process does (``stiffkit.cli``): ``import numba`` raises
-    ImportError, which ``stiffkit.puu.kernels`` expects (``HAVE_NUMBA`` False).  The numbers are the ones
-    the notebook gives re-run in Jupyter with numba installed and the same empty cache (numpy there as
-    well).  A kernel that has numba loaded already, or a warm cache, is left alone.
+    The kernel draws; the analysis (the workspace, where the compiled kernels would matter) is computed by
+    the command, which never imports numba (``stiffkit.cli``), and handed over (:mod:`.handover`).  Without
+    a handover the kernel computes it with numpy, as the command does: ``import numba`` raises
+    ImportError, which ``stiffkit.puu.kernels`` expects (``HAVE_NUMBA`` False); the numbers agree with the
+    compiled path to 1e-9.  The same notebook re-run in Jupyter uses numba where it is installed.  A
+    kernel that has numba loaded already is left alone.
     """
     import sys
-    if "numba" in sys.modules:
-        return
-    try:
-        from .analysis import kernel_cache_exists
-        if not kernel_cache_exists():
-            sys.modules["numba"] = None
-    except Exception:           # noqa: BLE001 -- then numba is imported as usual
-        pass
+    if "numba" not in sys.modules:
+        sys.modules["numba"] = None
