@@ -26,8 +26,11 @@ a twist).  Then eq. (24) reads ``K t = lambda Delta t``, or
 .. math:: \\Delta\\, t = \\mu\\, K\\, t, \\qquad \\mu = 1/\\lambda,
 
 a *symmetric-definite* generalised eigenproblem (``Delta`` symmetric, ``K``
-positive definite) solved by LAPACK ``?sygvd`` through
-``scipy.linalg.eigh``.  Its eigenvectors are ``K``-orthonormal,
+positive definite), solved as LAPACK's ``?sygv`` does (and ``scipy.linalg.eigh``
+through it): with the Cholesky factor ``K = L L^T``, the symmetric
+``L^-1 Delta L^-T y = mu y`` by ``numpy.linalg.eigh``, then ``t = L^-T y``
+(numpy alone: a report's kernel need not import scipy for it).  Its
+eigenvectors are ``K``-orthonormal,
 ``T^T K T = I`` and ``T^T Delta T = diag(mu)``, for repeated eigenvalues
 too.  Hence the eigenscrews ``e_i = Delta t_i`` are mutually reciprocal
 (``e_i^T Delta e_j = 0``, ``i != j``), ``mu_i != 0`` because ``Delta`` is
@@ -274,8 +277,7 @@ def eigenscrews(K: Any, *, cluster_rtol: float = 1e-9) -> Eigenscrews:
     K = check_spatial_stiffness("K", K)
     cluster_rtol = check_positive("cluster_rtol", cluster_rtol)
     # Delta t = mu K t  <=>  K Delta e = lambda e with e = Delta t, lambda = 1/mu
-    import scipy.linalg     # here, not at the top: importing stiffkit.screws does not load scipy
-    mu, T = scipy.linalg.eigh(DELTA, K)
+    mu, T = _eigh_definite(DELTA, K)
     lam = 1.0 / mu
     atol = cluster_rtol * np.abs(lam).max()
     for group in _clusters(lam, atol):
@@ -308,6 +310,24 @@ def eigenscrews(K: Any, *, cluster_rtol: float = 1e-9) -> Eigenscrews:
     k = lam / (2.0 * h)
     k.setflags(write=False)
     return Eigenscrews(eigenstiffness=lam, pitch=h, screws=W, spring_constant=k, direction=n, point=r)
+
+
+def _eigh_definite(A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``A t = mu B t`` for symmetric ``A`` and positive-definite ``B``: ``mu`` ascending, ``T^T B T = I``.
+
+    The reduction of LAPACK ``?sygv`` (type 1): ``B = L L^T``, ``C = L^-1 A L^-T``, ``C y = mu y``,
+    ``t = L^-T y``.
+
+    >>> A, B = np.diag([1.0, -2.0]), np.diag([4.0, 1.0])
+    >>> mu, T = _eigh_definite(A, B)
+    >>> mu, bool(np.allclose(T.T @ B @ T, np.eye(2)))
+    (array([-2.  ,  0.25]), True)
+    """
+    L = np.linalg.cholesky(B)
+    X = np.linalg.solve(L, A)                 # L^-1 A
+    C = np.linalg.solve(L, X.T)               # L^-1 (L^-1 A)^T = L^-1 A L^-T  (A symmetric)
+    mu, Y = np.linalg.eigh(0.5 * (C + C.T))
+    return mu, np.linalg.solve(L.T, Y)
 
 
 def transfer(K: Any, q: Any) -> np.ndarray:

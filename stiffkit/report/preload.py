@@ -2,10 +2,10 @@
 
 ``stiffkit report`` starts the kernel early (:func:`.execute.start_kernel`)
 with ``IPKernelApp.exec_lines`` running :func:`warm` for the kind of the
-description: the kernel imports the modules of the template's cells (about
-2 s of a report's time: numpy, sympy and scipy through the engines,
-matplotlib, numba for the 3-PUU) while the command still validates the input
-and builds the notebook on the other core.  (A throw-away figure drawn here
+description: the kernel imports the modules of the template's cells (numpy,
+matplotlib, the engines and the report's display: about 0.5 s) while the
+command still validates the input, builds the notebook and computes the
+analysis on the other core.  (A throw-away figure drawn here
 as well, to load fonts and the mathtext parser, cost more than it saved the
 report's first figure: measured, dropped.)  No client is connected
 meanwhile (a second client is a known way to leave a kernel idle with
@@ -38,13 +38,12 @@ MODULES = {
          "IPython.display"],
     "planar": ["stiffkit.planar", "stiffkit.plotting.planar", "stiffkit.report.internal"],
     "spatial": ["stiffkit.spatial", "stiffkit.plotting.spatial", "stiffkit.plotting.screws", "stiffkit.screws",
-                "scipy.linalg", "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
+                "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
     "puu3": ["stiffkit.puu.model", "stiffkit.plotting.puu", "stiffkit.plotting.screws", "stiffkit.screws",
-             "scipy.linalg", "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
+             "stiffkit.report.internal", "mpl_toolkits.mplot3d"],
 }
-# (scipy.linalg: the eigenscrews of the springs figure, ``stiffkit.screws.eigenscrews``, which imports it on
-# first use.  Not the workspace's modules, stiffkit.indices and the compiled kernels: the command computes
-# the analysis and hands it over, .handover)
+# (not scipy: the eigenscrews of the springs figure need numpy only; not the workspace's modules,
+# stiffkit.indices and the compiled kernels: the command computes the analysis and hands it over, .handover)
 
 #: the modules of the loaded case (key ``load``), only when the description has one: ``stiffkit.loaded``
 #: imports scipy, which a planar report without it never needs
