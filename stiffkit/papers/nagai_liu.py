@@ -527,7 +527,7 @@ def comparison_rows(case: str, unit: float | None = None) -> tuple[list[str], li
     exp = int(round(math.log10(unit)))
     names = ("x", "y", "θ")
     cols = [k for k in ("proposed", "fea") if k in r["printed"]]
-    header = ["entry", f"computed (×1e{exp})"]
+    header = ["entry", f"computed (×10{str(exp).translate(str.maketrans('0123456789-', '⁰¹²³⁴⁵⁶⁷⁸⁹⁻'))})"]
     for k in cols:
         header += [f"printed {k}", f"Δ/scale {k}", f"Δ/entry {k}"]
     rows = []

@@ -519,5 +519,5 @@ def global_html(res: dict) -> str:
 
 # the figures (a module of their own, documented there), importable from here as the template's cells call
 # them (``rd.draw_*``)
-from .figures import (draw_planar, draw_planar_ellipse, draw_puu, draw_puu_maps, draw_spatial,  # noqa: E402
+from .figures import (draw_once, draw_planar, draw_planar_ellipse, draw_puu, draw_puu_maps, draw_spatial,  # noqa: E402
                       draw_springs)

@@ -13,7 +13,11 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["draw_planar", "draw_planar_ellipse", "draw_spatial", "draw_springs", "draw_puu", "draw_puu_maps"]
+__all__ = ["draw_planar", "draw_planar_ellipse", "draw_spatial", "draw_springs", "draw_puu", "draw_puu_maps",
+           "png_once", "draw_once"]
+
+
+_SUP = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")     # 10⁸ in plain text (no mathtext)
 
 
 def _legend_outside(ax) -> None:
@@ -92,8 +96,10 @@ def draw_springs(K: Any, origin: Any):
     from .analysis import eigenscrew_rows
     if eigenscrew_rows(K) is None:
         return None
-    fig = plt.figure(figsize=(9, 5.4))
-    ax = fig.add_subplot(projection="3d")
+    # the axes of a default 9 x 5.4 in subplot (left 1.125 in, 6.975 in wide), on a canvas wide enough for the
+    # legend that draw_screw_springs puts to its right: all of it inside, so png_once crops it in one drawing
+    fig = plt.figure(figsize=(11.5, 5.4))
+    ax = fig.add_axes((1.125 / 11.5, 0.11, 6.975 / 11.5, 0.77), projection="3d")
     draw_screw_springs(np.asarray(K, float), origin=np.asarray(origin, float), ax=ax,
                        title="Eigenscrew springs about the reference point")
     return ax
@@ -134,7 +140,8 @@ def draw_puu_maps(res: dict):
         bar = fig.add_axes(cax)
         bar.set_box_aspect(20)          # the bar of ``colorbar(ax=...)``: 20 times as high as wide, at the left
         bar.set_anchor("W")
-        fig.colorbar(cs, cax=bar, label=f"{name} eigenvalue of {m['variant']} (×{s:.0e}, SI)")
+        exp = str(int(round(np.log10(s)))).translate(_SUP)
+        fig.colorbar(cs, cax=bar, label=f"{name} eigenvalue of {m['variant']} (×10{exp}, SI units)")
         ax.set_aspect("equal")
         ax.set(xlabel="x (mm)", ylabel="y (mm)", title=f"{name} stiffness, z = {m['z'] * 1e3:.4g} mm")
     from .display import show, vector_table
@@ -143,3 +150,58 @@ def draw_puu_maps(res: dict):
                        ["maximum eigenvalue over the section"] + list(m["range_max"] or [None, None])],
                       f"Map ({m['n']}×{m['n']} poses, half width {m['half'] * 1e3:.4g} mm)"))
     return fig
+
+
+def png_once(fig: Any, pad_inches: float | None = None) -> bytes:
+    """The PNG of ``fig`` cropped to what is drawn, as ``savefig(bbox_inches="tight")``, drawn once.
+
+    ``savefig``'s tight crop draws a figure twice: once to find the extent of
+    what is drawn, once to render that extent (0.1-0.2 s of a report figure).
+    Here the figure is rendered once on its own canvas, and the rendered
+    pixels are cropped to its tight bounding box (``Figure.get_tightbbox``,
+    padded by ``pad_inches``, default ``rcParams["savefig.pad_inches"]``);
+    padding that reaches past the canvas is filled with the figure's face
+    colour.  A figure with something drawn outside its canvas (a legend past
+    the edge) cannot be cropped from its own rendering: it goes through
+    ``savefig`` as before.  The image is the tight crop's, give or take one
+    pixel of position.
+
+    Returns
+    -------
+    bytes
+        The PNG file.
+    """
+    import io
+
+    import matplotlib as mpl
+    from PIL import Image
+    pad = mpl.rcParams["savefig.pad_inches"] if pad_inches is None else pad_inches
+    fig.canvas.draw()
+    W, H = int(round(fig.bbox.width)), int(round(fig.bbox.height))
+    tight = fig.get_tightbbox(fig.canvas.get_renderer())          # inches
+    x0, y0, x1, y1 = (np.asarray(tight.extents) * fig.dpi)
+    if x0 < -0.5 or y0 < -0.5 or x1 > W + 0.5 or y1 > H + 0.5:
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", bbox_inches="tight", pad_inches=pad, dpi=fig.dpi)
+        return buf.getvalue()
+    p = pad * fig.dpi
+    left, right = int(np.floor(x0 - p)), int(np.ceil(x1 + p))
+    top, bottom = int(np.floor(H - y1 - p)), int(np.ceil(H - y0 + p))
+    rgba = np.asarray(fig.canvas.buffer_rgba())
+    face = np.array(mpl.colors.to_rgba(fig.get_facecolor(), fig.get_alpha()), float) * 255
+    out = np.empty((bottom - top, right - left, 4), np.uint8)
+    out[...] = np.round(face).astype(np.uint8)
+    r0, r1, c0, c1 = max(top, 0), min(bottom, H), max(left, 0), min(right, W)
+    out[r0 - top:r1 - top, c0 - left:c1 - left] = rgba[r0:r1, c0:c1]
+    buf = io.BytesIO()
+    Image.fromarray(out, "RGBA").save(buf, format="png")
+    return buf.getvalue()
+
+
+def draw_once() -> None:
+    """Show this kernel's matplotlib figures as :func:`png_once` PNGs (the report's set-up cell calls it)."""
+    from IPython import get_ipython
+    from matplotlib.figure import Figure
+    ip = get_ipython()
+    if ip is not None:
+        ip.display_formatter.formatters["image/png"].for_type(Figure, png_once)

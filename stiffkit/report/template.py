@@ -33,6 +33,7 @@ import numpy as np
 
 from stiffkit.report import analysis, build, display as rd, plausibility
 
+rd.draw_once()        # figures cropped to what is drawn, as bbox_inches="tight", in one drawing instead of two
 rd.set_protocol(PROGRESS_PROTOCOL)
 model = build.build(DESCRIPTION)
 rd.show(rd.header_html(DESCRIPTION, SOURCE, SHA256))
