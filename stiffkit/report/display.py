@@ -62,10 +62,12 @@ def fmt(x: Any, unit: str = "") -> str:
     return _sd.fmt_html(x, 5, unit)
 
 
-def _cells(values: Sequence[Any], units: Sequence[str] | None = None, scale: float = 0.0) -> list[str]:
+def _cells(values: Sequence[Any], units: Sequence[str] | None = None, scale: float = 0.0,
+           round_off: float = ROUND_OFF) -> list[str]:
     """Cells of a vector whose entries of one unit are compared: round-off next to the largest is "≈ 0".
 
-    ``scale``: a size the entries are compared with as well (e.g. the stroke for actuator displacements).
+    ``scale``: a size the entries are compared with as well (e.g. the stroke for actuator displacements);
+    ``round_off``: the fraction of it that is round-off.
     """
     units = list(units) if units is not None else [""] * len(values)
     v = np.array([np.nan if x is None else float(x) for x in values])
@@ -73,7 +75,7 @@ def _cells(values: Sequence[Any], units: Sequence[str] | None = None, scale: flo
     for i, x in enumerate(v):
         same = [abs(y) for y, u in zip(v, units) if u == units[i] and np.isfinite(y)]
         ref = max(same + [scale]) if same else scale
-        if np.isfinite(x) and x != 0 and abs(x) <= ROUND_OFF * ref:
+        if np.isfinite(x) and x != 0 and abs(x) <= round_off * ref:
             out.append(f'<span title="{x:.3e} {html.escape(units[i])}">≈ 0</span>')
         else:
             out.append(fmt(None if not np.isfinite(x) else x, units[i] if units[i] else ""))
@@ -152,7 +154,27 @@ def eigen_html(eig: dict, n: int, caption: str = "Eigenvalues and eigenvectors o
     return _table([_e(h) for h in head], rows, _e(caption))
 
 
-def deflection_html(defl: list[dict], n: int, caption: str = "Deflections of the reference point") -> str:
+def _twist_cells(t: Sequence[Any], units: Sequence[str], length: float | None) -> list[str]:
+    """Cells of a twist; with ``length`` (m) translations and rotations are compared across units.
+
+    A rotation ``θ`` moves a point ``length`` away by ``length θ``: a translation below
+    :data:`.analysis.ROUND_OFF_COMPONENT` of ``max(|δp|, length |δθ|)`` (and a rotation below that over
+    ``length``) is "≈ 0", also where every rotation of the twist is round-off (a pure translation under a
+    pure force: C w carries the condition number of K times the machine epsilon).
+    """
+    from .analysis import ROUND_OFF_COMPONENT
+    if length is None or any(x is None for x in t):
+        return _cells(t, units)
+    k = sum(1 for u in units if u == "m")
+    v = np.asarray(t, float)
+    ref = max(float(np.abs(v[:k]).max(initial=0.0)), length * float(np.abs(v[k:]).max(initial=0.0)))
+    return (_cells(list(v[:k]), units[:k], ref, ROUND_OFF_COMPONENT)
+            + _cells(list(v[k:]), units[k:], ref / length, ROUND_OFF_COMPONENT))
+
+
+def deflection_html(defl: list[dict], n: int, caption: str = "Deflections of the reference point",
+                    length: float | None = None) -> str:
+    """The load cases and the deflections they cause; ``length``: a size of the mechanism (m), see ``_twist_cells``."""
     if not defl:
         return "<p><em>No load cases given (key <code>loads</code>).</em></p>"
     ll, lu, dl, du = LABELS[n]
@@ -160,7 +182,7 @@ def deflection_html(defl: list[dict], n: int, caption: str = "Deflections of the
     rows = []
     for d in defl:
         t = d["twist"] if d["twist"] is not None else [None] * n
-        rows.append([_e(d["name"])] + _cells(d["wrench"], lu) + _cells(t, du) + [_e(d["note"])])
+        rows.append([_e(d["name"])] + _cells(d["wrench"], lu) + _twist_cells(t, list(du), length) + [_e(d["note"])])
     return _table([_e(h) for h in head], rows, _e(caption))
 
 
@@ -170,15 +192,22 @@ def _signed(v: float, digits: int, style: str) -> str:
     return "0" if float(s) == 0 else s
 
 
-def eigenscrew_html(es: dict | None) -> str:
+def eigenscrew_html(es: dict | None, length: float | None = None) -> str:
+    """The six eigenscrew springs; ``length`` (m): a point coordinate below round-off of it is "≈ 0"."""
     if es is None:
         return "<p><em>No eigenscrew decomposition: the stiffness is not positive definite.</em></p>"
     head = ["spring", "eigenstiffness λ (N)", "pitch h (m)", "spring constant k (N/m)", "axis direction n",
             "nearest point r (m)"]
     rows = []
+    size = max([abs(float(x)) for row in es["point"] for x in row] + [length or 0.0])
+
+    def coordinate(v: float) -> str:
+        if v != 0 and abs(v) <= ROUND_OFF * size:
+            return f'<span title="{v:.3e} m">≈ 0</span>'
+        return _sd.fmt(v, 4, sign=True)
     for i in range(6):
         n = ", ".join(_signed(v, 4, "f") for v in es["direction"][i])
-        r = ", ".join(_sd.fmt(v, 4, sign=True) for v in es["point"][i])
+        r = ", ".join(coordinate(v) for v in es["point"][i])
         rows.append([f"s{i + 1}", fmt(es["eigenstiffness"][i]), fmt(es["pitch"][i]),
                      fmt(es["spring_constant"][i]), f"({n})", f"({r})"])
     return _table([_e(h) for h in head], rows, "Eigenscrew springs (Li &amp; Xu eqs. (24)-(28))")
@@ -488,6 +517,7 @@ def puu_parameters_html(desc: dict) -> str:
 
 def show_puu_poses(res: dict, desc: dict | None = None) -> None:
     stroke = desc["parameters"]["stroke"] if desc else 0.0
+    size = float(np.linalg.norm(res["home"])) or None     # base centre to the platform at home (m)
     for i, r in enumerate(res["poses"]):
         p = np.round(np.asarray(r["pose"]) * 1e3, 9) + 0.0
         show(f"<h3>Pose {i + 1}: P = ({_sd.fmt(p[0], 4)}, {_sd.fmt(p[1], 4)}, {_sd.fmt(p[2], 4)}) mm</h3>"
@@ -498,8 +528,8 @@ def show_puu_poses(res: dict, desc: dict | None = None) -> None:
         show(singular_html(r))
         show(conditioning_html(r["conditioning"], 3))
         show(eigen_html(r["eigen"], 6, f"Eigenvalues and eigenvectors of K at pose {i + 1} (SI units)"))
-        show(eigenscrew_html(r["eigenscrews"]))
-        show(deflection_html(r["deflections"], 6, f"Deflections of P at pose {i + 1}"))
+        show(eigenscrew_html(r["eigenscrews"], size))
+        show(deflection_html(r["deflections"], 6, f"Deflections of P at pose {i + 1}", size))
 
 
 def global_html(res: dict) -> str:
