@@ -42,6 +42,16 @@ constrained layout (0.05-0.25 s per figure), scipy in a report without a load bl
 3-PUU kernel with an empty cache (0.2 s), the kill wait (0.1 s poll) -- all gone; left: ipykernel's
 start (0.5 s), matplotlib and the engines (0.3-0.6 s), the figures (0.3-0.6 s each, drawn twice by the
 inline backend to crop them), the 3-PUU workspace (0.3 s) and scipy.linalg for the eigenscrews (0.25 s).
+
+Then (the same day, later; ``--fresh --lock /tmp/stiffkit-nb.lock --runs 5``, load average 1.1-1.5):
+mathtext labels replaced by plain text (its parser, 0.2 s), the analysis computed by the command while the
+kernel boots and handed over (``stiffkit.report.handover``: the 3-PUU kernel then needs neither numba nor
+the workspace), the eigenscrews by numpy (no scipy in any report kernel), every figure drawn once
+(``report.figures.png_once``).  Warm medians (worst): fig5 1.88 s, fig5-loaded 1.99 (2.03), puu3-loaded
+2.09 (2.12), spatial 2.20 (2.36), puu3-default 2.43 (2.47): all five within 2.5 s; first after
+installation 1.67-2.88 s; ``--check`` 0.16-0.45 s.  Left in puu3-default: the kernel's start to its
+first reply, 1.1-1.3 s (the critical path: the command has validated and computed by 0.8-1.0 s), and the
+cells, 1.05-1.1 s (three figures, 0.25-0.4 s each, mostly text layout).
 """
 from __future__ import annotations
 
