@@ -41,6 +41,7 @@ import numpy as np
 import sympy as sp
 
 from ..checks import check_positive
+from ..display import _SUP  # superscript digits (stiffkit.display's table)
 from ..errors import InvalidParameterError, UnreachableError
 from ..planar import Arm, Beam, Mechanism
 
@@ -527,7 +528,7 @@ def comparison_rows(case: str, unit: float | None = None) -> tuple[list[str], li
     exp = int(round(math.log10(unit)))
     names = ("x", "y", "θ")
     cols = [k for k in ("proposed", "fea") if k in r["printed"]]
-    header = ["entry", f"computed (×10{str(exp).translate(str.maketrans('0123456789-', '⁰¹²³⁴⁵⁶⁷⁸⁹⁻'))})"]
+    header = ["entry", f"computed (×10{str(exp).translate(_SUP)})"]
     for k in cols:
         header += [f"printed {k}", f"Δ/scale {k}", f"Δ/entry {k}"]
     rows = []

@@ -17,7 +17,7 @@ from ..errors import InvalidParameterError
 # subscript and superscript digits for labels: plain text, no mathtext (whose parser costs a process
 # about 0.2 s to build the first time a figure uses it: a report's first figure)
 _SUB = "₀₁₂₃₄₅₆₇₈₉"
-_SUP = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+from ..display import _SUP  # noqa: E402  (superscript digits, the one table of stiffkit.display)
 
 __all__ = ["draw_machine", "machine_geometry", "machine_view", "eigenvalue_label", "plot_workspace_3d", "plot_workspace_sections", "plot_eigen_maps",
            "plot_sweeps", "plot_trajectory", "plot_displacements"]

@@ -21,8 +21,8 @@ boots in about 0.8 s (ipykernel 0.3 s, its set-up 0.2 s, the preloaded
 modules 0.3-0.6 s) while the command validates, checks the model and builds
 the notebook on the other core, and computes the analysis there (for the
 3-PUU the usable workspace, 0.3-0.5 s with numpy: handed over, no longer on
-the kernel's path); then the cells, 1-1.5 s, mostly the figures (0.3-0.6 s
-each: matplotlib draws each twice, once to crop it); then 0.1 s for the page,
+the kernel's path); then the cells, 1-1.5 s, mostly the figures (0.25-0.4 s
+each, drawn once and cropped: :func:`.figures.png_once`); then 0.1 s for the page,
 the kernel's shutdown beside it, and the exit.  Measured and dropped: merging
 cells (2 ms per cell of round trip), a throw-away figure in the preload.
 """

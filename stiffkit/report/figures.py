@@ -17,7 +17,7 @@ __all__ = ["draw_planar", "draw_planar_ellipse", "draw_spatial", "draw_springs",
            "png_once", "draw_once"]
 
 
-_SUP = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")     # 10⁸ in plain text (no mathtext)
+from ..display import _SUP  # noqa: E402  (10⁸ in plain text, no mathtext: stiffkit.display's table)
 
 
 def _legend_outside(ax) -> None:
